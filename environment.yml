@@ -24,5 +24,6 @@ dependencies:
   - splines>=0.3
   - geomdl>=5.3
   - playwright>=1.40
+  - babel>=2.12
   - pip:
       - -e .

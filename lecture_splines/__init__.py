@@ -21,11 +21,14 @@ into numeric code by :mod:`.codegen`, and held against an independent reference 
 ``pia_fit(points)``                progressive-iterative approximation (Lin et al.)
 ``pia_spectrum(points)``           eigenvalues of N, rate rho(I - N), optimal omega
 ``check_lecture()``                every printed formula of the lecture, checked
+``set_language("pl")``             figures, reports and feedback in Polish
+                                   (:mod:`.i18n`; ``LECTURE_SPLINES_LANG``)
 =================================  ==============================================
 """
 from . import codegen, symbolic
 from .bspline import BSplineCurve, interpolate_bspline
 from .catmull_rom import CatmullRom
+from .i18n import get_language, set_language, tr
 from .cubic_spline import CubicSpline
 from .kochanek_bartels import KochanekBartels
 from .lecture_checks import check_lecture
@@ -42,8 +45,11 @@ __all__ = [
     "NaturalCubicSpline",
     "check_lecture",
     "codegen",
+    "get_language",
     "interpolate_bspline",
     "pia_fit",
     "pia_spectrum",
+    "set_language",
     "symbolic",
+    "tr",
 ]
