@@ -16,7 +16,7 @@ export UV_COMPILE_BYTECODE := 1
 
 NBVAL_FLAGS := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: lab test test-fast notebooks handouts bench exercises assignments grade venv clean
+.PHONY: lab lab-pl test test-fast notebooks catalog handouts bench exercises assignments grade venv clean
 
 venv: $(STAMP)
 
@@ -41,6 +41,21 @@ lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 --port=$(PORT) \
 	  $$( [ "$$(id -u)" = 0 ] && echo --allow-root )
 
+# The Polish edition: JupyterLab's own interface in Polish (language pack
+# jupyterlab-language-pack-pl-PL, installed into .venv on first use; its own settings
+# folder, so `make lab` stays English), figures and feedback in Polish
+# (LECTURE_SPLINES_LANG=pl), opened at the Polish course map notebooks/pl/00_index.ipynb.
+PL_SETTINGS := $(VENV)/share/jupyter/lab/user-settings-pl
+lab-pl: $(STAMP)
+	@$(BIN)/python -c "import jupyterlab_language_pack_pl_PL" 2>/dev/null || \
+	  if [ "$(USE_UV)" = 1 ]; then VIRTUAL_ENV=$(CURDIR)/$(VENV) uv pip install 'jupyterlab-language-pack-pl-PL>=4.0'; \
+	  else $(BIN)/python -m pip install 'jupyterlab-language-pack-pl-PL>=4.0'; fi
+	@mkdir -p $(PL_SETTINGS)/@jupyterlab/translation-extension
+	@echo '{"locale": "pl_PL"}' > $(PL_SETTINGS)/@jupyterlab/translation-extension/plugin.jupyterlab-settings
+	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(PL_SETTINGS) LECTURE_SPLINES_LANG=pl \
+	  $(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 --port=$(PORT) \
+	  --LabApp.default_url=/lab/tree/pl/00_index.ipynb $$( [ "$$(id -u)" = 0 ] && echo --allow-root )
+
 # Unit, property, doctest and browser tests, then the notebooks' stored outputs (nbval).
 test: $(STAMP)
 	$(BIN)/python -m pytest -p no:cacheprovider --doctest-modules lecture_splines
@@ -51,12 +66,22 @@ test-fast: $(STAMP)
 	$(BIN)/python -m pytest -p no:cacheprovider --doctest-modules lecture_splines
 	$(BIN)/python -m pytest -p no:cacheprovider -m "not browser" tests
 
-# Re-execute every notebook from a fresh kernel and store its outputs
+# Both languages: make the Polish notebooks from the English ones and their
+# translations (translations/pl), the exercises and solutions from assignments/source
+# (nbgrader), then re-execute every notebook from a fresh kernel and store its outputs
 # (widget state not stored, so diffs stay small).
 notebooks: $(STAMP)
-	$(BIN)/python -m lecture_splines._execute_notebooks notebooks
+	$(BIN)/python -m lecture_splines._notebook_i18n build
+	$(BIN)/python -m lecture_splines.exercises.course
+	$(BIN)/python -m lecture_splines._execute_notebooks notebooks/0*.ipynb notebooks/pl/0*.ipynb
+
+# The message catalogues (lecture_splines/locale): collect the strings the code uses,
+# merge them into the .po files, compile the .mo files. Translate the new entries, rerun.
+catalog: $(STAMP)
+	$(BIN)/python -m lecture_splines._catalog
 
 # A PDF handout of each topic notebook (01-06) from its stored outputs, in handouts/
+# (English) and handouts/pl/ (Polish)
 # (headless Chromium prints nbconvert's HTML; MathJax from jupyter-server-mathjax).
 handouts: $(STAMP)
 	$(BIN)/python -m lecture_splines._handouts --out handouts
@@ -68,16 +93,20 @@ bench: $(STAMP)
 exercises: $(STAMP)
 	$(BIN)/python -m lecture_splines.exercises.copy notebooks/exercises student
 
-# Regenerate notebooks/exercises and notebooks/solutions from assignments/source (nbgrader).
+# Regenerate notebooks/exercises and notebooks/solutions from assignments/source (nbgrader),
+# and the Polish ones (notebooks/pl/...) from assignments/pl/source.
 assignments: $(STAMP)
+	$(BIN)/python -m lecture_splines._notebook_i18n build assignments
 	$(BIN)/python -m lecture_splines.exercises.course
 
 # Grade SUBMISSIONS=DIR (<student_id>/<assignment>/<notebook>.ipynb) on JOBS cores:
 # DIR/grades.csv and DIR/feedback/. No JupyterHub, no network.
 JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+# EDITION=pl: the Polish edition was handed out (Polish feedback).
+EDITION ?= en
 grade: $(STAMP)
-	@[ -n "$(SUBMISSIONS)" ] || { echo "usage: make grade SUBMISSIONS=DIR [JOBS=N]"; exit 2; }
-	$(BIN)/python -m lecture_splines.exercises.grade "$(SUBMISSIONS)" --jobs $(JOBS)
+	@[ -n "$(SUBMISSIONS)" ] || { echo "usage: make grade SUBMISSIONS=DIR [JOBS=N] [EDITION=pl]"; exit 2; }
+	$(BIN)/python -m lecture_splines.exercises.grade "$(SUBMISSIONS)" --jobs $(JOBS) --language $(EDITION)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

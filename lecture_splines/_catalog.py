@@ -86,8 +86,8 @@ def extract(root: Path = ROOT, package: Path = PACKAGE):
     return template
 
 
-def _po_path(language: str) -> Path:
-    return LOCALE_DIR / language / "LC_MESSAGES" / f"{DOMAIN}.po"
+def _po_path(language: str, locale_dir: Path = LOCALE_DIR) -> Path:
+    return Path(locale_dir) / language / "LC_MESSAGES" / f"{DOMAIN}.po"
 
 
 def _read(path: Path, language: str):
@@ -160,19 +160,26 @@ def _translated(message) -> bool:
     return all(s.strip() for s in strings)
 
 
-def problems(languages=LANGUAGES[1:]) -> list[str]:
+def _shown(path: Path) -> str:
+    try:
+        return str(Path(path).relative_to(ROOT))
+    except ValueError:
+        return str(path)
+
+
+def problems(languages=LANGUAGES[1:], root: Path = ROOT, package: Path = PACKAGE,
+             locale_dir: Path = LOCALE_DIR) -> list[str]:
     """What is wrong with the catalogues (empty: all strings in use are translated)."""
     import gettext as stdlib_gettext
 
     from babel.messages.mofile import write_mo
 
-    template = extract()
+    template = extract(root, package)
     out = []
     for language in languages:
-        po_path = _po_path(language)
+        po_path = _po_path(language, locale_dir)
         if not po_path.exists():
-            out.append(f"{language}: no catalogue {po_path.relative_to(ROOT)} "
-                       "(run `make catalog`)")
+            out.append(f"{language}: no catalogue {_shown(po_path)} (run `make catalog`)")
             continue
         catalog = _read(po_path, language)
         for message in template:
@@ -207,12 +214,12 @@ def problems(languages=LANGUAGES[1:]) -> list[str]:
         want = stdlib_gettext.GNUTranslations(buf)._catalog
         mo_path = po_path.with_suffix(".mo")
         if not mo_path.exists():
-            out.append(f"{language}: {mo_path.relative_to(ROOT)} is missing (run `make catalog`)")
+            out.append(f"{language}: {_shown(mo_path)} is missing (run `make catalog`)")
         else:
             with open(mo_path, "rb") as fh:
                 have_mo = stdlib_gettext.GNUTranslations(fh)._catalog
             if have_mo != want:
-                out.append(f"{language}: {mo_path.relative_to(ROOT)} is out of step with its "
+                out.append(f"{language}: {_shown(mo_path)} is out of step with its "
                            ".po file (run `make catalog`)")
     return out
 

@@ -1,7 +1,9 @@
 """PDF handouts of the topic notebooks, from their stored outputs (``make handouts``).
 
 ``python -m lecture_splines._handouts [--out handouts] [NOTEBOOK ...]`` writes
-``handouts/NN_name.pdf`` for each notebook (default: ``notebooks/0[1-6]_*.ipynb``).
+``handouts/NN_name.pdf`` for each notebook; by default both languages: the English
+topic notebooks (``notebooks/0[1-6]_*.ipynb``) to ``handouts/``, the Polish ones
+(``notebooks/pl/0[1-6]_*.ipynb``) to ``handouts/pl/``.
 Nothing is executed: the handout shows what the notebook stores.
 
 What a handout shows follows the cell metadata of CONTRIBUTING.md ("Notebook
@@ -38,6 +40,7 @@ import nbformat
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
+PL_NOTEBOOKS = NOTEBOOKS / "pl"
 TOPIC_GLOB = "0[1-6]_*.ipynb"
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
@@ -213,6 +216,7 @@ def to_html(nb, name: str) -> str:
     )
     resources = {
         "metadata": {"name": name},
+        "language_code": nb.metadata.get("lecture_splines", {}).get("language", "en"),
         "handout_mathjax": f"{ORIGIN}/mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full",
     }
     html, _ = exporter.from_notebook_node(nb, resources=resources)
@@ -344,9 +348,14 @@ def main(argv=None) -> int:
                         help=f"notebooks to print (default: notebooks/{TOPIC_GLOB})")
     parser.add_argument("--out", type=Path, default=Path("handouts"), help="output folder")
     args = parser.parse_args(argv)
-    notebooks = args.notebooks or sorted(NOTEBOOKS.glob(TOPIC_GLOB))
+    if args.notebooks:
+        jobs = [(args.notebooks, args.out)]
+    else:
+        jobs = [(sorted(NOTEBOOKS.glob(TOPIC_GLOB)), args.out),
+                (sorted(PL_NOTEBOOKS.glob(TOPIC_GLOB)), args.out / "pl")]
     try:
-        build(notebooks, args.out)
+        for notebooks, out in jobs:
+            build(notebooks, out)
     except (ValueError, RuntimeError) as exc:
         print(f"handouts: {exc}", file=sys.stderr)
         return 1

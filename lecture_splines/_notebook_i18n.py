@@ -33,7 +33,8 @@ attachments are the English cell's.
 
 - ``sync``: add a block marked ``TODO`` (with the English text) for every cell
   that has none, and list the blocks whose English changed;
-- ``build``: write the Polish notebooks (keeping stored outputs of unchanged cells);
+- ``build [notebooks|assignments]``: write the Polish notebooks (keeping stored outputs
+  of unchanged cells);
 - ``stamp FILE ID [ID ...]``: after revising a translation, record that it matches the
   English cell as it is now;
 - ``--check``: :func:`problems`, what ``tests/test_translations.py`` fails on.
@@ -108,6 +109,7 @@ def parse(path: Path) -> tuple[str, list[Block]]:
 
 
 def _write(path: Path, header: str, blocks: list[Block]) -> None:
+    path = Path(path)
     parts = [header.strip("\n"), ""]
     for b in blocks:
         parts.append(f"%% {b.kind} {b.id} en:{b.en}{' TODO' if b.todo else ''}")
@@ -199,10 +201,13 @@ def translated_notebook(en_path: Path, tr_path: Path, old=None):
     return nb
 
 
-def build(root: Path = ROOT) -> list[Path]:
-    """Write every Polish notebook (and Polish assignment source)."""
+def build(root: Path = ROOT, only: str | None = None) -> list[Path]:
+    """Write every Polish notebook and Polish assignment source (``only``:
+    ``"notebooks"`` or ``"assignments"``, just those)."""
     written = []
     for en, tr, pl in pairs(root):
+        if only is not None and en.relative_to(root).parts[0] != only:
+            continue
         old = nbformat.read(pl, as_version=4) if pl.exists() else None
         nb = translated_notebook(en, tr, old)
         pl.parent.mkdir(parents=True, exist_ok=True)
@@ -328,7 +333,7 @@ def main(argv: list[str]) -> int:
             print(line)
         return 0
     if argv[0] == "build":
-        for path in build():
+        for path in build(only=argv[1] if len(argv) > 1 else None):
             print(f"wrote {path.relative_to(ROOT)}")
         return 0
     if argv[0] == "stamp" and len(argv) >= 3:

@@ -20,11 +20,13 @@ from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_outp
 from lecture_splines import _handouts
 
 NOTEBOOKS = sorted(_handouts.NOTEBOOKS.glob(_handouts.TOPIC_GLOB))
+PL_NOTEBOOKS = sorted(_handouts.PL_NOTEBOOKS.glob(_handouts.TOPIC_GLOB))
 RAW_TEX = re.compile(r"\\frac|\$\$|\\left[(\[]|\\begin\{|\\displaystyle|\\tau\b|\\mathbf")
 
 
 def test_six_topic_notebooks_are_found():
     assert [p.name[:2] for p in NOTEBOOKS] == ["01", "02", "03", "04", "05", "06"], NOTEBOOKS
+    assert [p.name for p in PL_NOTEBOOKS] == [p.name for p in NOTEBOOKS]
 
 
 # --------------------------------------------------------------------------- prepare()
@@ -140,7 +142,8 @@ def handouts(tmp_path_factory):
         pytest.skip(reason)
     out = tmp_path_factory.mktemp("handouts")
     written = _handouts.build(NOTEBOOKS, out, log=lambda *a: None)
-    return {p.stem: p for p in written}
+    polish = _handouts.build(PL_NOTEBOOKS, out / "pl", log=lambda *a: None)
+    return {p.stem: p for p in written} | {f"pl/{p.stem}": p for p in polish}
 
 
 def _run(*cmd) -> str:
@@ -189,9 +192,10 @@ def _squash(text: str) -> str:
 
 
 @pytest.mark.browser
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", NOTEBOOKS + PL_NOTEBOOKS,
+                         ids=lambda p: p.stem if p.parent.name != "pl" else f"pl/{p.stem}")
 def test_handout_pdf(handouts, path):
-    pdf = handouts.get(path.stem)
+    pdf = handouts.get(path.stem if path.parent.name != "pl" else f"pl/{path.stem}")
     assert pdf is not None and pdf.name == f"{path.stem}.pdf" and pdf.stat().st_size > 10_000, pdf
     pages = _pages(pdf)
     assert pages >= 2, f"{pdf.name} has {pages} page(s)"

@@ -39,13 +39,16 @@ def slide_problems(nb) -> list[str]:
     return out
 
 
-@pytest.mark.parametrize("name", ["00_index.ipynb"] + TOPICS)
+EDITIONS = ["", "pl/"]  # English, Polish (notebooks/pl)
+
+
+@pytest.mark.parametrize("name", [e + n for e in EDITIONS for n in ["00_index.ipynb"] + TOPICS])
 def test_no_developer_material_in_the_lesson(name):
     found = developer_lines(nbformat.read(NOTEBOOKS / name, as_version=4))
     assert not found, "developer material (move it to README / CONTRIBUTING):\n" + "\n".join(found)
 
 
-@pytest.mark.parametrize("name", TOPICS)
+@pytest.mark.parametrize("name", [e + n for e in EDITIONS for n in TOPICS])
 def test_slide_metadata(name):
     problems = slide_problems(nbformat.read(NOTEBOOKS / name, as_version=4))
     assert not problems, "\n".join(problems)

@@ -6,6 +6,12 @@ Layout (nbgrader's)::
     notebooks/exercises/<notebook>.ipynb                  generated: what students get
     notebooks/solutions/<notebook with _solutions>.ipynb  generated: worked solutions
 
+The Polish edition is a second course of the same shape: its source
+``assignments/pl/source`` is made from the English one and its translation
+(:mod:`lecture_splines._notebook_i18n`); its copies go to ``notebooks/pl/exercises``
+and ``notebooks/pl/solutions``, with Polish answer stubs. A source notebook's
+language is its metadata ``lecture_splines.language`` (English without it).
+
 A source notebook marks its solutions (``### BEGIN SOLUTION`` / ``### END
 SOLUTION``), hidden tests (``### BEGIN HIDDEN TESTS`` / ``### END HIDDEN TESTS``) and
 points in the standard nbgrader cell metadata (what nbgrader's "Create Assignment"
@@ -29,7 +35,7 @@ from pathlib import Path
 
 import nbformat
 
-__all__ = ["ROOT", "SOURCE", "assignments", "differences", "generate", "make_course",
+__all__ = ["EDITIONS", "ROOT", "SOURCE", "assignments", "language_of", "differences", "generate", "make_course",
            "nbgrader_api", "solution_notebook", "student_copy", "student_notebooks"]
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -37,9 +43,40 @@ SOURCE = ROOT / "assignments" / "source"
 EXERCISES = ROOT / "notebooks" / "exercises"
 SOLUTIONS = ROOT / "notebooks" / "solutions"
 
+PL_SOURCE = ROOT / "assignments" / "pl" / "source"
+#: {language: (source, exercises, solutions)}
+EDITIONS = {"en": (SOURCE, EXERCISES, SOLUTIONS),
+            "pl": (PL_SOURCE, ROOT / "notebooks" / "pl" / "exercises",
+                   ROOT / "notebooks" / "pl" / "solutions")}
+
 #: What an answer cell becomes in the student copy.
 CODE_STUB = "answer = ...  # your answer"
 TEXT_STUB = "*Your answer here (in words; formulas in $...$).*"
+#: {language: (code stub, text stub)}
+STUBS = {"en": (CODE_STUB, TEXT_STUB),
+         "pl": ("answer = ...  # twoja odpowiedź",
+                "*Tu wpisz odpowiedź (słowami; wzory w $...$).*")}
+#: {language: (title of an exercises notebook, of its solutions)}
+TITLES = {"en": ("# Exercises ", "# Worked solutions "),
+          "pl": ("# Ćwiczenia ", "# Rozwiązania ")}
+
+
+def language_of(nb) -> str:
+    """The language of a notebook (its ``lecture_splines.language`` metadata; "en")."""
+    language = nb.metadata.get("lecture_splines", {}).get("language", "en")
+    if language not in STUBS:
+        raise ValueError(f"nb: metadata lecture_splines.language is {language!r}, "
+                         f"not one of {', '.join(STUBS)}")
+    return language
+
+
+def source_language(source: Path = SOURCE) -> str:
+    """The language of the source notebooks in ``source`` (all must agree)."""
+    found = {language_of(nbformat.read(p, as_version=4))
+             for nbs in assignments(source).values() for p in nbs}
+    if len(found) > 1:
+        raise ValueError(f"source: {source} mixes languages {sorted(found)}")
+    return found.pop() if found else "en"
 
 _SOLUTION = re.compile(r"^\s*### (BEGIN|END) SOLUTION\s*$")
 _HIDDEN = re.compile(r"^\s*### BEGIN HIDDEN TESTS\s*$.*?^\s*### END HIDDEN TESTS\s*$\n?",
@@ -55,7 +92,7 @@ def assignments(source: Path = SOURCE) -> dict[str, list[Path]]:
     return {a: nbs for a, nbs in out.items() if nbs}
 
 
-def nbgrader_config(root: Path, timeout: int = 30):
+def nbgrader_config(root: Path, timeout: int = 30, language: str = "en"):
     """The course configuration (a traitlets Config): paths, stubs, cell time limit."""
     from traitlets.config import Config
 
@@ -63,15 +100,16 @@ def nbgrader_config(root: Path, timeout: int = 30):
     c.CourseDirectory.root = str(Path(root).resolve())
     c.CourseDirectory.course_id = "lecture-splines"
     c.Exchange.root = str(Path(root).resolve() / "exchange")  # unused; keeps nbgrader quiet
-    c.ClearSolutions.code_stub = {"python": CODE_STUB}
-    c.ClearSolutions.text_stub = TEXT_STUB
+    code_stub, text_stub = STUBS[language]
+    c.ClearSolutions.code_stub = {"python": code_stub}
+    c.ClearSolutions.text_stub = text_stub
     c.Execute.timeout = int(timeout)
     c.Execute.interrupt_on_timeout = True
     c.Execute.execute_retries = 0
     return c
 
 
-def nbgrader_api(root: Path, timeout: int = 30):
+def nbgrader_api(root: Path, timeout: int = 30, language: str = "en"):
     """An in-process :class:`nbgrader.apps.NbGraderAPI` for the course at ``root``."""
     import logging
     import os
@@ -84,7 +122,7 @@ def nbgrader_api(root: Path, timeout: int = 30):
         os.environ["PATH"] = bindir + os.pathsep + os.environ.get("PATH", "")
     from nbgrader.coursedir import CourseDirectory
 
-    cfg = nbgrader_config(root, timeout)
+    cfg = nbgrader_config(root, timeout, language)
     (Path(root) / "exchange").mkdir(parents=True, exist_ok=True)
     api = NbGraderAPI(coursedir=CourseDirectory(config=cfg), config=cfg)
     api.log.setLevel(logging.ERROR)
@@ -107,7 +145,7 @@ def make_course(root: Path, source: Path = SOURCE, names=None, timeout: int = 30
         raise ValueError(f"names: no assignment {', '.join(missing)} in {source}")
     for name in names:
         shutil.copytree(Path(source) / name, root / "source" / name, dirs_exist_ok=True)
-    api = nbgrader_api(root, timeout)
+    api = nbgrader_api(root, timeout, source_language(source))
     for name in names:
         _ok(api.generate_assignment(name), f"generate_assignment {name}")
     return api
@@ -116,6 +154,7 @@ def make_course(root: Path, source: Path = SOURCE, names=None, timeout: int = 30
 def solution_notebook(nb):
     """The worked-solution copy of a source notebook (a new NotebookNode)."""
     nb = nbformat.from_dict(nb)
+    exercises, solutions = TITLES[language_of(nb)]
     for cell in nb.cells:
         text = _HIDDEN.sub("", cell.source)
         lines = [ln for ln in text.split("\n") if not _SOLUTION.match(ln)]
@@ -124,7 +163,7 @@ def solution_notebook(nb):
         if cell.cell_type == "code":
             cell.outputs, cell.execution_count = [], None
     first = nb.cells[0]
-    first.source = re.sub(r"^# Exercises ", "# Worked solutions ", first.source, count=1)
+    first.source = re.sub("^" + re.escape(exercises), solutions, first.source, count=1)
     return nb
 
 
@@ -149,8 +188,8 @@ def student_copy(nb):
                                         ClearOutput, ClearSolutions, ComputeChecksums,
                                         IncludeHeaderFooter, LockCells)
 
-    cfg = nbgrader_config(Path(tempfile.gettempdir()))
     nb = nbformat.from_dict(nb)
+    cfg = nbgrader_config(Path(tempfile.gettempdir()), language=language_of(nb))
     resources = {"unique_key": "student-copy", "metadata": {"path": "."}}
     chain = (IncludeHeaderFooter, LockCells, ClearSolutions, ClearOutput, CheckCellMetadata,
              ComputeChecksums, ClearHiddenTests, ClearMarkScheme, ComputeChecksums,
@@ -226,13 +265,17 @@ def differences(source: Path = SOURCE, exercises: Path = EXERCISES,
 
 
 def main(argv: list[str]) -> int:
+    """Both editions (English, then Polish when its source exists)."""
+    editions = [e for lang, e in EDITIONS.items() if lang == "en" or e[0].is_dir()]
     if argv and argv[0] == "--check":
-        problems = differences(fast="--nbgrader" not in argv)
+        problems = [p for src, ex, so in editions
+                    for p in differences(src, ex, so, fast="--nbgrader" not in argv)]
         for p in problems:
             print(p)
         return 1 if problems else 0
-    for path in generate():
-        print(f"wrote {path.relative_to(ROOT)}")
+    for src, ex, so in editions:
+        for path in generate(src, ex, so):
+            print(f"wrote {path.relative_to(ROOT)}")
     return 0
 
 

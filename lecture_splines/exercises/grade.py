@@ -11,6 +11,9 @@ LMS export or JupyterHub's collection gives it). The result:
 - ``SUBMISSIONS/feedback/<student_id>/<assignment>/<notebook>.html``: nbgrader's
   feedback, one page per notebook.
 
+The Polish edition: ``--language pl`` (``make grade ... EDITION=pl``) grades against
+``assignments/pl/source``, so the feedback is in Polish.
+
 How: one nbgrader course is made from ``assignments/source`` (``generate_assignment``
 fills its gradebook). The submissions are dealt round-robin into ``N`` shards; each
 shard is a copy of that course in its own temporary folder with its own SQLite
@@ -160,10 +163,27 @@ def _grade_shard(root: Path, timeout: int) -> None:
 
 # --- the class ------------------------------------------------------------------
 
+def _languages_of(folder: Path) -> set[str]:
+    found = set()
+    for nb in folder.glob("*.ipynb"):
+        try:
+            meta = json.loads(nb.read_text(encoding="utf-8")).get("metadata", {})
+        except (OSError, ValueError, AttributeError):
+            continue  # nbgrader reports a broken notebook itself
+        found.add(meta.get("lecture_splines", {}).get("language", "en")
+                  if isinstance(meta, dict) else "en")
+    return found
+
+
 def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
-                source: Path = course.SOURCE, log=print,
-                budget_per_notebook: float | None = None) -> dict:
+                source: Path | None = None, log=print,
+                budget_per_notebook: float | None = None, language: str = "en") -> dict:
     """Grade every submission in ``submissions`` (see the module docstring).
+
+    ``language``: the edition handed out, ``"en"`` (``assignments/source``) or ``"pl"``
+    (``assignments/pl/source``, Polish feedback); ``source`` overrides its folder. A
+    submission of the other edition is still graded (the same tasks and tests), in the
+    graded edition's language, with a note.
 
     ``budget_per_notebook`` (seconds, default ``120 + 4 timeout``) bounds a shard's
     wall time: ``len(shard) * budget_per_notebook``.
@@ -178,8 +198,17 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
         raise ValueError(f"jobs must be a whole number >= 1, got {jobs!r}")
     if not isinstance(timeout, int) or timeout < 1:
         raise ValueError(f"timeout must be a whole number of seconds >= 1, got {timeout!r}")
+    if language not in course.EDITIONS:
+        raise ValueError(f"language must be one of {', '.join(course.EDITIONS)}, got {language!r}")
+    if source is None:
+        source = course.EDITIONS[language][0]
     notebooks = _notebooks_of(source)
     pairs, notes = find_submissions(submissions, set(notebooks))
+    for student, assignment in pairs:
+        other = _languages_of(submissions / student / assignment) - {language}
+        if other:
+            notes.append(f"{student}/{assignment}: handed in the {'/'.join(sorted(other))} "
+                         f"edition; graded as the {language} one (--language)")
     for n in notes:
         log(n)
     t_start = time.perf_counter()
@@ -204,7 +233,7 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
             env = dict(os.environ, HOME=str(root / "home"), MPLBACKEND="Agg",
                        JUPYTER_RUNTIME_DIR=str(root / "home" / "runtime"),
                        MPLCONFIGDIR=str(root / "home" / "mpl"), PYTHONHASHSEED="0",
-                       OPENBLAS_NUM_THREADS="1")
+                       OPENBLAS_NUM_THREADS="1", LECTURE_SPLINES_LANG=language)
             per = budget_per_notebook if budget_per_notebook is not None else 120 + 4 * timeout
             budget = len(shard) * per  # a stuck kernel: its cells time out in turn
             cmd = [sys.executable, "-m", "lecture_splines.exercises.grade", "--shard",
@@ -282,6 +311,8 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--jobs", type=int, default=None,
                     help="parallel graders (default: the number of cores)")
     ap.add_argument("--timeout", type=int, default=30, help="seconds per cell (default 30)")
+    ap.add_argument("--language", choices=sorted(course.EDITIONS), default="en",
+                    help="the edition handed out: en (default) or pl (Polish feedback)")
     ap.add_argument("--shard", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.shard:
@@ -290,7 +321,7 @@ def main(argv: list[str]) -> int:
     if not args.submissions:
         ap.error("SUBMISSIONS is required")
     try:
-        grade_class(args.submissions, args.jobs, args.timeout)
+        grade_class(args.submissions, args.jobs, args.timeout, language=args.language)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
