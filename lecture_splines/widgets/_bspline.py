@@ -9,6 +9,8 @@ from matplotlib.collections import LineCollection
 
 from .. import bspline as _bs
 from .. import style
+from ..i18n import N_, ngettext
+from ..i18n import gettext as _
 from .._validate import check_choice, check_int
 from ._catmull_rom import LECTURE_POINTS
 from ._core import PointEditor
@@ -16,12 +18,30 @@ from ._core import PointEditor
 DEGREES = (1, 5)
 SAMPLES = 301
 BASIS_COLORS = style.BASIS_COLORS
+#: how a parameterization (its name in the code, the dropdown's value) is shown
+PARAMETERIZATION_LABELS = {
+    # TRANSLATORS: a kind of parameterization (implied noun "parameterization"): equally spaced
+    "uniform": N_("uniform"),
+    # TRANSLATORS: a kind of parameterization (implied noun "parameterization"): chord length
+    "chord": N_("chord"),
+    # TRANSLATORS: a kind of parameterization (implied noun "parameterization")
+    "centripetal": N_("centripetal"),
+}
+#: the caption's words for the three checkboxes, off and on
+SHOWN = {
+    # TRANSLATORS: caption: the control polygon is hidden / shown
+    "polygon": (N_("polygon off"), N_("polygon on")),
+    # TRANSLATORS: caption: the curve's points at the knots are hidden / shown
+    "knots": (N_("knots off"), N_("knots on")),
+    # TRANSLATORS: caption: the basis functions (lower panel) are hidden / shown
+    "basis": (N_("basis off"), N_("basis on")),
+}
 
 
 class BSplineInterpolationUI(PointEditor):
     """See :func:`bspline_interpolation_ui`."""
 
-    title = "B-spline interpolation"
+    title = N_("B-spline interpolation")
     height_ratios = (2.3, 1)
 
     def __init__(self, points=None, *, degree=3, parameterization="chord", show_polygon=True,
@@ -33,14 +53,18 @@ class BSplineInterpolationUI(PointEditor):
 
     def _build(self):
         c = self.controls
-        self._slider("degree", w.IntSlider, self._degree0, DEGREES[0], max(DEGREES[1], self._degree0), 1, "degree p")
-        self._dropdown("parameterization", list(_bs.PARAMETERIZATIONS), self._param0, "parameters")
+        self._slider("degree", w.IntSlider, self._degree0, DEGREES[0], max(DEGREES[1], self._degree0), 1,
+                     _("degree p"))
+        options = [(_(PARAMETERIZATION_LABELS[m]), m) for m in _bs.PARAMETERIZATIONS]
+        # TRANSLATORS: label of the dropdown choosing the parameterization of the data points
+        self._dropdown("parameterization", options, self._param0, _("parameters"))
         for name, value, label in zip(("polygon", "knots", "basis"), self._shows0,
-                                      ("control polygon", "knots on the curve", "basis functions")):
+                                      (_("control polygon"), _("knots on the curve"), _("basis functions"))):
             self._toggle(name, value, label)
         self._line(self.ax, "curve", **style.kw("curve", label="C(u)"))
-        self._line(self.ax, "polygon", lambda: c["polygon"].value, **style.kw("polygon", label="control polygon"))
-        self._line(self.ax, "knots", lambda: c["knots"].value, **style.kw("knots", label="C(knots)"))
+        self._line(self.ax, "polygon", lambda: c["polygon"].value, **style.kw("polygon", label=_("control polygon")))
+        # TRANSLATORS: legend entry: the points of the curve C at the knots
+        self._line(self.ax, "knots", lambda: c["knots"].value, **style.kw("knots", label=_("C(knots)")))
         bax = self.axes[1]
         bax.set_xlim(0, 1)
         bax.set_ylim(-0.05, 1.1)
@@ -81,10 +105,13 @@ class BSplineInterpolationUI(PointEditor):
 
     def _caption_parts(self):
         c = self.controls
-        parts = [f"degree p = {c['degree'].value}", f"parameterization = {c['parameterization'].value}"]
+        parts = [_("degree p = {p}").format(p=c["degree"].value),
+                 _("parameterization = {name}").format(
+                     name=_(PARAMETERIZATION_LABELS[c["parameterization"].value]))]
         if self.valid:
-            parts.append(f"{self.state.curve.knots.size} knots")
-        parts += [f"{name} {'on' if c[name].value else 'off'}" for name in ("polygon", "knots", "basis")]
+            n = self.state.curve.knots.size
+            parts.append(ngettext("{n} knot", "{n} knots", n).format(n=n))
+        parts += [_(SHOWN[name][bool(c[name].value)]) for name in ("polygon", "knots", "basis")]
         return parts
 
 
