@@ -41,6 +41,8 @@ import numpy as np
 import scipy.linalg
 
 from ._validate import as_points, check_int, check_real, times_pow2
+from .i18n import N_, ngettext
+from .i18n import gettext as _
 from .bspline import (
     BSplineCurve,
     averaged_knots,
@@ -66,6 +68,14 @@ except ImportError:  # pragma: no cover - depends on the scipy version
 _BY_ROWS_FROM = 1000
 
 __all__ = ["PIAResult", "PIASpectrum", "pia_fit", "pia_spectrum", "pia_step"]
+
+# The one-line report of a PIAResult: repr() (always English, for code and logs) and
+# str() / the notebook display (in the course's language; the same text in English).
+# TRANSLATORS: the printed summary of a PIA run (print(pia_fit(...))); PIAResult is the
+# class name, tol and omega are parameter names; {n}x{d}: number of points x dimension
+_REPORT = N_("PIAResult(converged={converged}, iterations={iterations}, residual={residual:.3e} "
+             "(relative {relative:.3e}), tol={tol:g}, omega={omega:.6g}, degree={degree}, "
+             "points={n}x{d}, history={history})")
 
 
 # --------------------------------------------------------------------- results
@@ -134,16 +144,37 @@ class PIAResult:
             raise ValueError(f"k must be <= iterations = {self.iterations}, got {k}")
         return self.curve.with_control_points(self.history[k])
 
-    def __repr__(self) -> str:
+    def _report(self, translated: bool) -> str:
         n, d = self.points.shape
-        kept = "None" if self.history is None else f"{self.history.shape[0]} iterates"
-        return (
-            f"PIAResult(converged={self.converged}, iterations={self.iterations}, "
-            f"residual={self.residuals[-1]:.3e} (relative {self.relative_residuals[-1]:.3e}), "
-            f"tol={self.tol:g}, "
-            f"omega={self.omega:.6g}, degree={self.degree}, points={n}x{d}, "
-            f"history={kept})"
+        if not translated:
+            template, converged = _REPORT, str(self.converged)
+            kept = "None" if self.history is None else f"{self.history.shape[0]} iterates"
+        else:
+            template = _(_REPORT)
+            # TRANSLATORS: "converged=True" in the printed summary of a PIA run
+            converged = _("True") if self.converged else _("False")
+            if self.history is None:
+                # TRANSLATORS: "history=None" in the printed summary of a PIA run (not kept)
+                kept = _("None")
+            else:
+                kept = ngettext("{n} iterate", "{n} iterates",
+                                self.history.shape[0]).format(n=self.history.shape[0])
+        return template.format(
+            converged=converged, iterations=self.iterations, residual=self.residuals[-1],
+            relative=self.relative_residuals[-1], tol=self.tol, omega=self.omega,
+            degree=self.degree, n=n, d=d, history=kept,
         )
+
+    def __repr__(self) -> str:
+        return self._report(translated=False)
+
+    def __str__(self) -> str:
+        """The report shown to a learner: :func:`print` and the notebook display, in
+        the course's language (:func:`.set_language`); in English the same as repr."""
+        return self._report(translated=True)
+
+    def _repr_pretty_(self, printer, cycle) -> None:
+        printer.text(str(self))
 
 
 @dataclass(repr=False, eq=False)

@@ -10,6 +10,8 @@ from .. import bspline as _bs
 from .. import pia as _pia
 from .. import style
 from .._validate import check_choice, check_int, check_real
+from ..i18n import N_
+from ..i18n import gettext as _
 from ._catmull_rom import LECTURE_POINTS
 from ._core import PointEditor
 
@@ -18,6 +20,16 @@ SAMPLES = 301
 OMEGA_RANGE = (0.05, 2.2)
 K_DEFAULT = 150  # omega = 1 reaches TOL (relative) on the default points in about 100 steps
 TOL = 1e-10
+
+# The caption's word for each checkbox, on and off (translated where shown)
+_TOGGLE_CAPTIONS = {
+    # TRANSLATORS: widget caption: the control polygon P^k is drawn / hidden
+    ("polygon", True): N_("polygon on"),
+    ("polygon", False): N_("polygon off"),
+    # TRANSLATORS: widget caption: the residual vectors Q_i - C^k(u_i) are drawn / hidden
+    ("residuals", True): N_("residuals on"),
+    ("residuals", False): N_("residuals off"),
+}
 
 
 def _any_omega_fit(points, degree, parameterization, omega, K):
@@ -63,12 +75,12 @@ class PIAUI(PointEditor):
 
     def _build(self):
         c = self.controls
-        self._slider("k", w.IntSlider, self._k0, 0, self._K, 1, "iteration k")
+        self._slider("k", w.IntSlider, self._k0, 0, self._K, 1, _("iteration k"))
         lo, hi = OMEGA_RANGE
         self._slider("omega", w.FloatSlider, self._omega0, min(lo, self._omega0), max(hi, self._omega0),
-                     0.05, "weight ω", ".2f")
-        self._toggle("polygon", self._shows0[0], "control polygon P^k")
-        self._toggle("residuals", self._shows0[1], "residual vectors")
+                     0.05, _("weight ω"), ".2f")
+        self._toggle("polygon", self._shows0[0], _("control polygon P^k"))
+        self._toggle("residuals", self._shows0[1], _("residual vectors"))
         self._line(self.ax, "curve", **style.kw("curve", label="$C^k(u)$"))
         self._line(self.ax, "polygon", lambda: c["polygon"].value, **style.kw("polygon", label="$P^k$"))
         self._line(self.ax, "residuals", lambda: c["residuals"].value,
@@ -123,12 +135,14 @@ class PIAUI(PointEditor):
     def _caption_parts(self):
         c = self.controls
         k = c["k"].value
-        toggles = [f"{name} {'on' if c[name].value else 'off'}" for name in ("polygon", "residuals")]
+        toggles = [_(_TOGGLE_CAPTIONS[name, bool(c[name].value)]) for name in ("polygon", "residuals")]
+        omega = f"ω = {c['omega'].value:.2f}"
         if not self.valid:
-            return [f"k = {k}", "residual = —", f"ω = {c['omega'].value:.2f}"] + toggles
+            # TRANSLATORS: widget caption when the points give no curve (no residual)
+            return [f"k = {k}", _("residual = —"), omega] + toggles
         s = self.state
-        head = f"k = {k}" if s.k == k else f"k = {k} (converged at k = {s.k})"
-        return [head, f"residual = {s.residual:.3e}", f"ω = {c['omega'].value:.2f}"] + toggles
+        head = f"k = {k}" if s.k == k else _("k = {k} (converged at k = {last})").format(k=k, last=s.k)
+        return [head, _("residual = {residual:.3e}").format(residual=s.residual), omega] + toggles
 
 
 def pia_ui(*, points=None, omega=1.0, k=5, K=K_DEFAULT, degree=3, parameterization="chord",
