@@ -37,6 +37,8 @@ from typing import Any, Callable
 import numpy as np
 import sympy as sp
 
+from .i18n import N_, ngettext
+from .i18n import gettext as _
 from .symbolic import catmull_rom as cr
 from .symbolic import natural as nt
 
@@ -82,7 +84,8 @@ class LectureCheck:
     holds : bool
         Whether ``printed_expr`` and ``derived`` agree.
     note : str
-        For a mismatch: what is wrong and the correct form.
+        For a mismatch: what is wrong and the correct form. In the language in use
+        when :func:`check_lecture` ran (:func:`lecture_splines.set_language`).
     likely_meant : SymPy object or None
         Where extraction probably lost a symbol, or the slide has an obvious slip:
         the smallest change of the printed formula that agrees; ``None`` otherwise.
@@ -111,7 +114,8 @@ class LectureCheck:
 
     def _repr_latex_(self) -> str:
         if isinstance(self.printed_expr, sp.Equality):  # "a = b \neq c = d" misleads
-            relation = r"\quad\text{vs.}\quad{}"  # {}: "\quadc_{0}" would be an unknown macro
+            # TRANSLATORS: between the printed and the derived equation (LaTeX \text{...})
+            relation = r"\quad\text{" + _("vs.") + r"}\quad{}"  # {}: "\quadc_{0}" unknown macro
         else:
             relation = r"\;=\;" if self.holds else r"\;\neq\;"
         mark = r"\checkmark" if self.holds else r"\times"
@@ -121,10 +125,12 @@ class LectureCheck:
         )
 
     def _repr_html_(self) -> str:
+        slide = _("(slide “{slide}”)").format(slide=html.escape(self.slide))
+        # TRANSLATORS: the formula as the slide prints it (lecture check report)
+        printed = _("printed:")
         return (
-            f"<p><b>{self.mark} {html.escape(self.name)}</b> "
-            f"(slide “{html.escape(self.slide)}”)<br>"
-            f"printed: <code>{html.escape(self.printed)}</code><br>"
+            f"<p><b>{self.mark} {html.escape(self.name)}</b> {slide}<br>"
+            f"{html.escape(printed)} <code>{html.escape(self.printed)}</code><br>"
             f"{html.escape(self.note)}</p>"
         )
 
@@ -143,13 +149,38 @@ class LectureChecks(list):
         return [check for check in self if not check.holds]
 
     def table(self) -> str:
-        """A plain-text table: mark, name, printed formula (one line each)."""
-        width = max(len(check.name) for check in self)
-        lines = [f"{'':2}{'check':<{width}}  printed (slide text)"]
+        """A plain-text table: mark, name, printed formula (one line each), in the
+        language in use (:func:`lecture_splines.set_language`).
+
+        Examples
+        --------
+        >>> from lecture_splines import check_lecture, set_language
+        >>> print(check_lecture(only=["catmull_rom.system.p_at_1"]).table())
+          check                      printed (slide text)
+        ✗ catmull_rom.system.p_at_1  c0 + c1 + c2 + c3 = pi+1
+        1 check, 1 disagrees with the derivation
+        >>> set_language("pl")
+        'pl'
+        >>> print(check_lecture(only=["catmull_rom.system.p_at_1"]).table())
+          sprawdzenie                zapis na slajdzie (wyodrębniony tekst)
+        ✗ catmull_rom.system.p_at_1  c0 + c1 + c2 + c3 = pi+1
+        1 sprawdzenie, 1 niezgodne z wyprowadzeniem
+        >>> set_language("en")
+        'en'
+        """
+        # TRANSLATORS: column header: the name of a lecture check (a formula checked)
+        head = _("check")
+        width = max([len(check.name) for check in self] + [len(head)])
+        lines = [f"{'':2}{head:<{width}}  " + _("printed (slide text)")]
         for check in self:
             printed = " ".join(check.printed.split())
             lines.append(f"{check.mark:2}{check.name:<{width}}  {printed}")
-        lines.append(f"{len(self)} checks, {len(self.failed())} disagree with the derivation")
+        n, failed = len(self), len(self.failed())
+        lines.append(
+            ngettext("{n} check", "{n} checks", n).format(n=n) + ", "
+            + ngettext("{n} disagrees with the derivation", "{n} disagree with the derivation",
+                       failed).format(n=failed)
+        )
         return "\n".join(lines)
 
     def _repr_html_(self) -> str:
@@ -159,10 +190,10 @@ class LectureChecks(list):
             f"<td><code>{html.escape(' '.join(c.printed.split()))}</code></td></tr>"
             for c in self
         )
-        return (
-            "<table><tr><th></th><th>check</th><th>slide</th><th>printed</th></tr>"
-            f"{rows}</table>"
-        )
+        # TRANSLATORS: column headers of the lecture checks table: check, slide, printed
+        labels = (_("check"), _("slide"), _("printed"))
+        heads = "".join(f"<th>{html.escape(h)}</th>" for h in labels)
+        return f"<table><tr><th></th>{heads}</tr>{rows}</table>"
 
 
 def _tex_name(name: str) -> str:
@@ -259,13 +290,14 @@ def _run(spec: _Spec) -> LectureCheck:
     printed_expr = PRINTED_EXPRESSIONS[spec.name]()
     derived = spec.derive()
     holds = bool(spec.compare(printed_expr, derived))
+    # the note in the language in use now (English, the msgid, by default)
     if holds:
-        note = spec.note_holds or "Agrees with the derivation."
+        note = _(spec.note_holds or N_("Agrees with the derivation."))
+    elif spec.note_fails:
+        note = _(spec.note_fails)
     else:
-        note = spec.note_fails or (
-            f"Disagrees with the derivation: printed {sp.sstr(printed_expr)}, "
-            f"derived {sp.sstr(derived)}."
-        )
+        note = _("Disagrees with the derivation: printed {printed}, derived {derived}.").format(
+            printed=sp.sstr(printed_expr), derived=sp.sstr(derived))
     likely = spec.likely_meant() if spec.likely_meant is not None else None
     return LectureCheck(
         name=spec.name,
@@ -427,8 +459,8 @@ _check(
     # the data indices, n = N_PIECES
     printed_expr=lambda: frozenset(range(N_PIECES + 1)),
     derived=lambda: _interpolated_nodes(N_PIECES),
-    holds_note="n + 1 nodes x_0 = a .. x_n = b (n pieces); the derivation interpolates "
-    "at every one of them.",
+    holds_note=N_("n + 1 nodes x_0 = a .. x_n = b (n pieces); the derivation interpolates "
+    "at every one of them."),
 )
 _check(
     "natural.interpolation_problem", SLIDE_NATURAL,
@@ -440,8 +472,8 @@ _check(
         *(_sample_spline().pieces[min(k, len(SAMPLE_X) - 2)].subs(_x, xk)
           for k, xk in enumerate(SAMPLE_X))
     ),
-    holds_note="solve_natural_spline(x=(0, 1, 3, 4), y=(1, 2, 0, 1)), solved exactly, "
-    "takes the value y_k at every node x_k.",
+    holds_note=N_("solve_natural_spline(x=(0, 1, 3, 4), y=(1, 2, 0, 1)), solved exactly, "
+    "takes the value y_k at every node x_k."),
 )
 _check(
     "natural.property1_C2", SLIDE_NATURAL, "S jest klasy C2 w [a, b]",
@@ -450,8 +482,8 @@ _check(
         (k, j) for k in range(3) for j in range(1, len(SAMPLE_X) - 1)
     ),
     derived=_continuity_orders,
-    holds_note="The sample spline's S, S', S'' are continuous at every interior node "
-    "(S''' jumps: C2 is all a cubic spline has).",
+    holds_note=N_("The sample spline's S, S', S'' are continuous at every interior node "
+    "(S''' jumps: C2 is all a cubic spline has)."),
 )
 _check(
     "natural.property2_cubic_pieces", SLIDE_NATURAL,
@@ -463,8 +495,8 @@ _check(
         (j, sp.degree(nt.natural_spline_piece(j), _x))
         for j in {_subscript(s) for s in nt.natural_spline_unknowns(N_PIECES)}
     ),
-    holds_note="n pieces S_0 .. S_{n-1}, one per subinterval [x_i, x_{i+1}], "
-    "i = 0..n−1, each of degree 3: this index range is right.",
+    holds_note=N_("n pieces S_0 .. S_{n-1}, one per subinterval [x_i, x_{i+1}], "
+    "i = 0..n−1, each of degree 3: this index range is right."),
 )
 _check(
     "natural.property3_index_range", SLIDE_NATURAL, "S(xi ) = yi , i = 0, 1, ..., n − 1",
@@ -472,10 +504,10 @@ _check(
     printed_expr=lambda: frozenset(range(N_PIECES)),
     derived=lambda: _interpolated_nodes(N_PIECES),
     likely_meant=lambda: frozenset(range(N_PIECES + 1)),
-    fails_note="The range must be i = 0, 1, ..., n (n + 1 nodes, as the slide's first "
+    fails_note=N_("The range must be i = 0, 1, ..., n (n + 1 nodes, as the slide's first "
     "line lists f(x0) = y0 .. f(xn) = yn): with i = 0..n−1 the condition S(x_n) = y_n "
     "is missing and the spline need not pass through the last point (it looks like "
-    "the range was copied from property 2, where n − 1 is right).",
+    "the range was copied from property 2, where n − 1 is right)."),
 )
 _check(
     "natural.property3_determinacy", SLIDE_NATURAL, "S(xi ) = yi , i = 0, 1, ..., n − 1",
@@ -483,10 +515,10 @@ _check(
     printed_expr=lambda: _determinacy(_as_printed_property3(2), 2),
     derived=lambda: _determinacy(nt.natural_spline_conditions(2), 2),
     likely_meant=lambda: sp.Tuple(4 * 2 - 2, 0),
-    fails_note="With i = 0..n−1 only, properties 1.–3. give 4n − 3 conditions instead "
+    fails_note=N_("With i = 0..n−1 only, properties 1.–3. give 4n − 3 conditions instead "
     "of 4n − 2 (n = 2: 5 instead of 6), so with the two natural conditions 4n − 1 "
     "equations remain for 4n unknowns and a one-parameter family of splines is left "
-    "(the value at x_n is free); with i = 0..n the spline is unique.",
+    "(the value at x_n is free); with i = 0..n the spline is unique."),
 )
 _check(
     "natural.property4.tangent_gives_zero_second_derivative", SLIDE_NATURAL,
@@ -498,8 +530,8 @@ _check(
     derived=lambda: sp.Tuple(
         sp.diff(_Sa + _dSa * (_x - _a), _x, 2), sp.diff(_Sb + _dSb * (_x - _b), _x, 2)
     ),
-    holds_note="(⇒) The tangent lines S(a) + S'(a)(x − a) and S(b) + S'(b)(x − b) have "
-    "zero second derivative.",
+    holds_note=N_("(⇒) The tangent lines S(a) + S'(a)(x − a) and S(b) + S'(b)(x − b) have "
+    "zero second derivative."),
 )
 _check(
     "natural.property4.zero_second_derivative_gives_tangent", SLIDE_NATURAL,
@@ -509,9 +541,9 @@ _check(
     printed_expr=lambda: sp.Tuple(_Sa + _dSa * (_x - _a), _Sb + _dSb * (_x - _b)),
     # (<=) a cubic with E'' = 0 beyond the ends, joined C1 (symbolic.natural)
     derived=lambda: sp.Tuple(nt.tangent_continuation().left, nt.tangent_continuation().right),
-    holds_note="(⇐) A continuation with E'' ≡ 0 beyond a (b) that joins S with "
+    holds_note=N_("(⇐) A continuation with E'' ≡ 0 beyond a (b) that joins S with "
     "matching value and slope (property 1 carried across a and b) is exactly the "
-    "tangent line: tangent_continuation() in lecture_splines.symbolic.natural.",
+    "tangent line: tangent_continuation() in lecture_splines.symbolic.natural."),
 )
 _check(
     "natural.property4.natural_end_conditions", SLIDE_NATURAL,
@@ -525,8 +557,8 @@ _check(
               sp.diff(nt.tangent_continuation().right, _x, 2)),
     ),
     derived=lambda: sp.Tuple(*nt.condition_groups(N_PIECES)["natural"].values()),
-    holds_note="With S'' = 0 beyond the ends and S'' continuous across them, "
-    "S''(a) = S''(b) = 0: the two natural conditions the derivation adds.",
+    holds_note=N_("With S'' = 0 beyond the ends and S'' continuous across them, "
+    "S''(a) = S''(b) = 0: the two natural conditions the derivation adds."),
 )
 _check(
     "natural.general_form", SLIDE_GENERAL_FORM, "Ogólna postać funkcji sklejanych stopnia trzeciego",
@@ -536,9 +568,9 @@ _check(
     ),
     derived=nt.natural_spline_piece,
     lost_in_extraction=True,
-    holds_note="The formula is an image missing from the text; checked: the usual piecewise "
+    holds_note=N_("The formula is an image missing from the text; checked: the usual piecewise "
     "form S_i(x) = a_i + b_i(x − x_i) + c_i(x − x_i)² + d_i(x − x_i)³ the README renders, "
-    "which is the derivation's natural_spline_piece(i).",
+    "which is the derivation's natural_spline_piece(i)."),
 )
 _check(
     "natural.condition_count", SLIDE_CONDITIONS, "Warunki wynikające z 1.-3.",
@@ -550,11 +582,11 @@ _check(
         for key in ("unknowns", "from properties 1-3", "natural")
     )),
     lost_in_extraction=True,
-    holds_note="The conditions are an image missing from the text; checked: the "
+    holds_note=N_("The conditions are an image missing from the text; checked: the "
     "standard count — 4n unknowns (4 per piece), 4n − 2 conditions from 1.–3. (2n "
     "interpolation at both ends of each piece, n − 1 each for C1 and C2), 2 natural — "
     "counted in the derivation for n = 1..5. With property 3 as printed it would be "
-    "4n − 3 (see natural.property3_determinacy).",
+    "4n − 3 (see natural.property3_determinacy)."),
 )
 _check(
     "natural.algorithm_tridiagonal", SLIDE_ALGORITHM,
@@ -570,10 +602,10 @@ _check(
         nt.tridiagonal_row().rhs,
     ),
     lost_in_extraction=True,
-    holds_note="The algorithm is an image missing from the text; checked: the classical "
+    holds_note=N_("The algorithm is an image missing from the text; checked: the classical "
     "tridiagonal row h_{i−1}c_{i−1} + 2(h_{i−1} + h_i)c_i + h_i c_{i+1} = "
     "3(y_{i+1} − y_i)/h_i − 3(y_i − y_{i−1})/h_{i−1} (i = 1..n−1, c_0 = c_n = 0) "
-    "equals the row derived from the C1 condition (tridiagonal_row()).",
+    "equals the row derived from the C1 condition (tridiagonal_row())."),
 )
 
 # ----------------------------------------------------------------- Catmull-Rom slides
@@ -625,17 +657,17 @@ _check(
         _solved_segment().subs(u, 0),
         _solved_segment().subs(u, 1),
     ),
-    holds_note="Each segment is a cubic in u from p_{i-1} (u = 0) to p_i (u = 1), so "
-    "the curve passes through every point it is built from.",
+    holds_note=N_("Each segment is a cubic in u from p_{i-1} (u = 0) to p_i (u = 1), so "
+    "the curve passes through every point it is built from."),
 )
 _check(
     "catmull_rom.tangent_rule", SLIDE_CR, "τ(pi+1 − pi−1)",
     # the tangent at p_i, seen from the segment ending there and the one starting there
     printed_expr=lambda: sp.Tuple(_rule(p_im1, p_ip1), _rule(p_im1, p_ip1)),
     derived=lambda: sp.Tuple(joint_values()[1][0], joint_values()[1][1]),
-    holds_note="The segment ending at p_i has p'(1) = τ(p_{i+1} − p_{i−1}) and the next "
+    holds_note=N_("The segment ending at p_i has p'(1) = τ(p_{i+1} − p_{i−1}) and the next "
     "segment has p'(0) = the same vector: the segment conditions are this rule applied "
-    "at both ends of every segment.",
+    "at both ends of every segment."),
 )
 _check(
     "catmull_rom.c1_continuity", SLIDE_CR,
@@ -643,10 +675,10 @@ _check(
     # jumps of the value and of the first derivative at an interpolation point
     printed_expr=lambda: sp.Tuple(0, 0),
     derived=lambda: sp.Tuple(*(sp.expand(l - r) for l, r in joint_values()[:2])),
-    holds_note="Value and first derivative agree at every joint for every τ: the curve "
+    holds_note=N_("Value and first derivative agree at every joint for every τ: the curve "
     "is parametrically C1, hence G1 wherever the tangent τ(p_{i+1} − p_{i−1}) is "
     "non-zero (for τ = 0 or p_{i+1} = p_{i−1} it vanishes and the curve can turn a "
-    "corner there). The second derivative jumps in general: C1, not C2.",
+    "corner there). The second derivative jumps in general: C1, not C2."),
 )
 _check(
     "catmull_rom.tau_role", SLIDE_CR,
@@ -657,9 +689,9 @@ _check(
         sp.diff(_solved_segment().subs(u, 1), tau),
         sp.diff(sp.diff(_solved_segment(), u).subs(u, 1), tau),
     ),
-    holds_note="τ does not move the interpolation point and scales the tangent there "
+    holds_note=N_("τ does not move the interpolation point and scales the tangent there "
     "linearly (tangent = τ(p_{i+1} − p_{i−1})): a larger τ pulls the curve further "
-    "along the chord direction.",
+    "along the chord direction."),
 )
 _check(
     "catmull_rom.end_tangents", SLIDE_CR, "τ(p1 − p0), τ(pn − pn−1)",
@@ -668,9 +700,9 @@ _check(
     derived=lambda: sp.Tuple(
         _rule(p_m1, p_1).subs(p_m1, p_0), _rule(p_nm1, p_np1).subs(p_np1, p_n)
     ),
-    holds_note="These are the interior rule τ(p_{i+1} − p_{i−1}) at i = 0 and i = n with "
+    holds_note=N_("These are the interior rule τ(p_{i+1} − p_{i−1}) at i = 0 and i = n with "
     "the phantom points p_{−1} = p_0 and p_{n+1} = p_n (CatmullRom(ends=\"lecture\")); "
-    "for τ = 1/2 they are half the end chords.",
+    "for τ = 1/2 they are half the end chords."),
 )
 
 
@@ -703,15 +735,15 @@ _check(
     derived=_numeric_end_tangents,
     compare=_agree_numerically,
     optional=True,
-    holds_note="CatmullRom(points, tau=0.5, ends=\"lecture\") on 5 points: its tangents "
-    "and the curve's derivative at t = 0 and t = n equal τ(p1 − p0) and τ(pn − pn−1).",
+    holds_note=N_("CatmullRom(points, tau=0.5, ends=\"lecture\") on 5 points: its tangents "
+    "and the curve's derivative at t = 0 and t = n equal τ(p1 − p0) and τ(pn − pn−1)."),
 )
 _check(
     "catmull_rom.general_form", SLIDE_CR, "p(u) = 3∑ k=0 cku k",
     printed_expr=lambda: sum(ck * u**k for k, ck in enumerate(cr.c)),
     derived=cr.segment,
-    holds_note="p(u) = Σ_{k=0}^{3} c_k u^k; the extraction moved the limits of the sum "
-    "and the exponent k onto their own lines.",
+    holds_note=N_("p(u) = Σ_{k=0}^{3} c_k u^k; the extraction moved the limits of the sum "
+    "and the exponent k onto their own lines."),
 )
 
 _CONDITION_KEYS = {
@@ -733,9 +765,9 @@ for _key, _printed, _expr in [
         f"catmull_rom.conditions.{_key}", SLIDE_CR, _printed,
         printed_expr=_expr,
         derived=lambda key=_key: cr.catmull_rom_conditions()[_CONDITION_KEYS[key]],
-        holds_note="One of the four segment conditions of "
+        holds_note=N_("One of the four segment conditions of "
         "lecture_splines.symbolic.catmull_rom: the segment joins p_{i−1} and p_i with "
-        "the tangent rule τ(next − previous) at both ends.",
+        "the tangent rule τ(next − previous) at both ends."),
     )
 
 
@@ -758,11 +790,11 @@ _check(
     printed_expr=lambda: sp.Eq(c0 + c1 + c2 + c3, p_ip1),
     derived=lambda: _system_row(1),
     likely_meant=lambda: sp.Eq(c0 + c1 + c2 + c3, p_i),
-    fails_note="Misprint on the slide (the text is clean here, not an extraction loss): "
+    fails_note=N_("Misprint on the slide (the text is clean here, not an extraction loss): "
     "p(1) = c0 + c1 + c2 + c3 must equal p_i, as the slide's own condition p(1) = p_i "
     "says. With p_{i+1} the segment would end at p_{i+1} and miss p_i; the printed "
     "coefficients c2, c3 are the correct ones, i.e. they do not follow from this "
-    "printed system.",
+    "printed system."),
 )
 _check(
     "catmull_rom.system.dp_at_0", SLIDE_CR, "c1 = τ(pi − pi−2)",
@@ -819,12 +851,12 @@ _check(
         *(PRINTED_EXPRESSIONS[f"catmull_rom.coefficients.{k}"]() for k in _PRINTED_COEFFICIENTS)
     ),
     derived=lambda: sp.Tuple(*printed_system_coefficients().values()),
-    fails_note="The printed c0..c3 (which are right) do not follow from the printed "
+    fails_note=N_("The printed c0..c3 (which are right) do not follow from the printed "
     "system: solving it gives c2 = 3(p_{i+1} − p_{i−1}) − 2τ(p_i − p_{i−2}) − "
     "τ(p_{i+1} − p_{i−1}) and c3 = −2(p_{i+1} − p_{i−1}) + τ(p_i − p_{i−2}) + "
     "τ(p_{i+1} − p_{i−1}), a segment ending at p_{i+1}. The consequence of the misprint "
     "c0 + c1 + c2 + c3 = p_{i+1}; fixing that equation to p_i makes this hold (so "
-    "likely_meant is None here: the fix belongs to catmull_rom.system.p_at_1).",
+    "likely_meant is None here: the fix belongs to catmull_rom.system.p_at_1)."),
 )
 
 _PRINTED_COMBINATIONS = {
@@ -848,17 +880,22 @@ _check(
     # the form itself, with the derived M (its printed rows are checked one by one)
     printed_expr=lambda: sp.expand((_U.T * cr.catmull_rom_matrix() * _P)[0]),
     derived=_solved_segment,
-    holds_note="[1 u u² u³] · M · [p_{i−2} p_{i−1} p_i p_{i+1}]^T with row k of M the "
+    holds_note=N_("[1 u u² u³] · M · [p_{i−2} p_{i−1} p_i p_{i+1}]^T with row k of M the "
     "weights of c_k is the segment Σ c_k u^k (checked with the derived M; its printed "
-    "rows are checked one by one).",
+    "rows are checked one by one)."),
 )
 
 
 def matrix_row3_readings() -> dict[str, sp.ImmutableMatrix]:
-    """Row 3 of M as extracted ("2 τ − 3 3− 2τ −τ") and with the lost τ restored."""
+    """Row 3 of M as extracted ("2 τ − 3 3− 2τ −τ") and with the lost τ restored.
+
+    The keys are English (they are keys); show one translated: ``tr(key)``.
+    """
     return {
-        "as extracted: 2, τ − 3, 3 − 2τ, −τ": sp.ImmutableMatrix([[2, tau - 3, 3 - 2 * tau, -tau]]),
-        "τ restored: 2τ, τ − 3, 3 − 2τ, −τ": sp.ImmutableMatrix(
+        N_("as extracted: 2, τ − 3, 3 − 2τ, −τ"): sp.ImmutableMatrix(
+            [[2, tau - 3, 3 - 2 * tau, -tau]]
+        ),
+        N_("τ restored: 2τ, τ − 3, 3 − 2τ, −τ"): sp.ImmutableMatrix(
             [[2 * tau, tau - 3, 3 - 2 * tau, -tau]]
         ),
     }
@@ -878,12 +915,12 @@ for _k, (_printed, _expr) in enumerate(_PRINTED_ROWS):
         **(
             dict(
                 likely_meant=lambda: matrix_row3_readings()["τ restored: 2τ, τ − 3, 3 − 2τ, −τ"],
-                fails_note="As extracted the row has the four entries 2, τ − 3, 3 − 2τ, −τ; "
+                fails_note=N_("As extracted the row has the four entries 2, τ − 3, 3 − 2τ, −τ; "
                 "the first must be 2τ (the weight of p_{i−2} in c2, printed correctly as "
                 "2τ on the previous slide): as printed, M would make the curve depend on "
                 "p_{i−2} even for τ = 0. Likely an extraction loss: the text has \"2 τ\" "
                 "with a column gap where \"2τ τ − 3\" stood; with the τ restored the row "
-                "agrees. The slide image is not available to rule out a slip on the slide.",
+                "agrees. The slide image is not available to rule out a slip on the slide."),
             )
             if _k == 2
             else {}
@@ -895,13 +932,13 @@ _check(
     printed_expr=lambda: sp.ImmutableMatrix(sp.expand(cr.catmull_rom_matrix() * _U)),
     derived=lambda: sp.ImmutableMatrix(cr.catmull_rom_basis_functions()),
     likely_meant=lambda: sp.ImmutableMatrix(sp.expand(cr.catmull_rom_matrix().T * _U)),
-    fails_note="With p(u) = u^T M p (the slide's own definition) the weight of p_{i−2}.."
+    fails_note=N_("With p(u) = u^T M p (the slide's own definition) the weight of p_{i−2}.."
     "p_{i+1} is the column (u^T M)^T = M^T u, so the basis functions are "
     "[b1 b2 b3 b4]^T = M^T u. Entry k of M u is c_k with the points replaced by "
     "1, u, u², u³, not the weight of a point (e.g. it gives b1 = u, b2 = τ(u² − 1)): "
     "the slide "
     "writes M u: wrong unless M there means the transposed matrix (the lecture README "
-    "renders it as M^T u).",
+    "renders it as M^T u)."),
 )
 _check(
     "catmull_rom.partition_of_unity", SLIDE_CR,
@@ -909,8 +946,8 @@ _check(
     # basis functions of an affine-invariant interpolating curve sum to one
     printed_expr=lambda: sp.Integer(1),
     derived=lambda: sp.simplify(sum(cr.catmull_rom_basis_functions())),
-    holds_note="b1 + b2 + b3 + b4 = 1 for every u and every τ (so also for the τ = 0.5 "
-    "of Fig. 2): the curve is affine invariant, moving all points moves the curve.",
+    holds_note=N_("b1 + b2 + b3 + b4 = 1 for every u and every τ (so also for the τ = 0.5 "
+    "of Fig. 2): the curve is affine invariant, moving all points moves the curve."),
 )
 
 
@@ -951,8 +988,8 @@ _check(
     derived=lambda: sp.ImmutableMatrix(_interpolant().curve(_interpolant().params)),
     compare=lambda a, b: _agree_numerically(a, b, tol=1e-12),
     optional=True,
-    holds_note="interpolate_bspline (NURBS Book A9.1, cubic, chord length) on the seven "
-    "demonstration points: C(u_k) = Q_k to 1e-12 at every point.",
+    holds_note=N_("interpolate_bspline (NURBS Book A9.1, cubic, chord length) on the seven "
+    "demonstration points: C(u_k) = Q_k to 1e-12 at every point."),
 )
 _check(
     "bspline.pia_converges", SLIDE_BSPLINE,
@@ -962,8 +999,8 @@ _check(
     derived=_pia_control_points,
     compare=lambda a, b: _agree_numerically(a, b, tol=1e-9),
     optional=True,
-    holds_note="pia_fit on the same seven points converges (residual < 1e-13) to the "
-    "control points of interpolate_bspline, to 1e-9.",
+    holds_note=N_("pia_fit on the same seven points converges (residual < 1e-13) to the "
+    "control points of interpolate_bspline, to 1e-9."),
 )
 
 # loop variables of the registrations above
