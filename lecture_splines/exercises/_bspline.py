@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from .. import bspline as bs
+from ..i18n import N_, ngettext
+from ..i18n import gettext as _
 from ._core import checker, close, join_names, task_data, to_array
 
 __all__ = [
@@ -28,59 +30,69 @@ BSPLINE_POINTS = ((0, 0), (3, 4), (-1, 4), (-4, 0), (-4, -3))
 KNOT_PARAMS = (0, 0.1, 0.3, 0.5, 0.6, 0.8, 1)
 
 
-@checker("global interpolation, task 1: chord-length parameters")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("global interpolation, task 1: chord-length parameters"))
 def chord_parameters(answer, points=BSPLINE_POINTS):
     """Check the chord-length parameters u_0..u_n of ``points`` (eq. 9.5)."""
     with task_data("points"):
         Q = np.asarray(points, dtype=float)
         correct = bs.parameters(Q, "chord")
-    values = to_array(answer, (len(Q),), "your parameters")
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    values = to_array(answer, (len(Q),), _("your parameters"))
     if close(values, correct):
-        return True, "u_k agree with bspline.parameters(points, 'chord') (NURBS Book eq. 9.5)."
+        return True, _("u_k agree with bspline.parameters(points, 'chord') (NURBS Book eq. 9.5).")
     if close(values, bs.parameters(Q, "uniform")):
-        return False, ("these are equally spaced (uniform) parameters; chord length spaces "
-                       "u_k like the distances |Q_k - Q_{k-1}| between the points.")
+        return False, _("these are equally spaced (uniform) parameters; chord length spaces "
+                        "u_k like the distances |Q_k - Q_{k-1}| between the points.")
     if close(values, bs.parameters(Q, "centripetal")):
-        return False, ("these are centripetal parameters (square roots of the distances); "
-                       "chord length uses the distances themselves.")
+        return False, _("these are centripetal parameters (square roots of the distances); "
+                        "chord length uses the distances themselves.")
     d = np.linalg.norm(np.diff(Q, axis=0), axis=1)
     if close(values / values[-1] if values[-1] else values, correct):
-        return False, ("right spacing, but not normalised: divide by the total length so that "
-                       "u_0 = 0 and u_n = 1.")
+        return False, _("right spacing, but not normalised: divide by the total length so that "
+                        "u_0 = 0 and u_n = 1.")
     if values[0] != 0 or not np.isclose(values[-1], 1):
-        return False, "parameters run from u_0 = 0 to u_n = 1."
+        return False, _("parameters run from u_0 = 0 to u_n = 1.")
     if np.any(np.diff(values) <= 0):
-        return False, "parameters must increase along the points."
+        return False, _("parameters must increase along the points.")
     sq = np.concatenate([[0], np.cumsum(d**2)])
     if close(values, sq / sq[-1]):
-        return False, "you used squared distances; chord length uses |Q_k - Q_{k-1}| itself."
-    return False, ("not the chord-length parameters: u_k - u_{k-1} = |Q_k - Q_{k-1}| / d, "
-                   "d the total length of the polygon.")
+        return False, _("you used squared distances; chord length uses |Q_k - Q_{k-1}| itself.")
+    return False, _("not the chord-length parameters: u_k - u_{k-1} = |Q_k - Q_{k-1}| / d, "
+                    "d the total length of the polygon.")
 
 
-@checker("global interpolation, task 2: averaged knots")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("global interpolation, task 2: averaged knots"))
 def averaged_knots(answer, params=KNOT_PARAMS, degree=3):
     """Check the knot vector by averaging (eq. 9.8) for ``params`` and ``degree``."""
     with task_data("params, degree"):
         u = np.asarray(params, dtype=float)
         n, p = u.size - 1, degree
         correct = bs.averaged_knots(u, p)
-    values = to_array(answer, None, "your knot vector").ravel()
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    values = to_array(answer, None, _("your knot vector")).ravel()
     if values.size == n - p and close(values, correct[p + 1 : n + 1]):
-        return True, (f"the interior knots agree with bspline.averaged_knots (eq. 9.8); the "
-                      f"full vector adds {p + 1} copies of u_0 in front and of u_n at the end.")
+        return True, _("the interior knots agree with bspline.averaged_knots (eq. 9.8); the "
+                       "full vector adds {copies} copies of u_0 in front and of u_n at the "
+                       "end.").format(copies=p + 1)
     if values.size != correct.size:
         if values.size == u.size + 2 * p:
-            return False, ("your vector has the parameters inside instead of averages: with "
-                           f"n + 1 = {n + 1} parameters and degree {p} there are only n - p = "
-                           f"{n - p} interior knots, each the average of {p} consecutive u's.")
-        return False, (f"a clamped knot vector for n + 1 = {n + 1} points and degree {p} has "
-                       f"n + p + 2 = {n + p + 2} knots; yours has {values.size}.")
+            return False, _("your vector has the parameters inside instead of averages: with "
+                            "n + 1 = {count} parameters and degree {p} there are only n - p = "
+                            "{inner} interior knots, each the average of {p} consecutive "
+                            "u's.").format(count=n + 1, p=p, inner=n - p)
+        return False, _("a clamped knot vector for n + 1 = {count} points and degree {p} has "
+                        "n + p + 2 = {knots} knots; yours has {yours}.").format(
+                            count=n + 1, p=p, knots=n + p + 2, yours=values.size)
     if close(values, correct):
-        return True, "the knots agree with bspline.averaged_knots (NURBS Book eq. 9.8)."
+        return True, _("the knots agree with bspline.averaged_knots (NURBS Book eq. 9.8).")
     msgs = []
     if not (close(values[: p + 1], u[0]) and close(values[n + 1 :], u[-1])):
-        msgs.append(f"the ends: a clamped vector repeats u_0 and u_n {p + 1} = p + 1 times")
+        msgs.append(_("the ends: a clamped vector repeats u_0 and u_n {copies} = p + 1 "
+                      "times").format(copies=p + 1))
     inner = values[p + 1 : n + 1]
     want = correct[p + 1 : n + 1]
     if not close(inner, want):
@@ -93,8 +105,8 @@ def _interior_hint(inner, u, p):
     n = u.size - 1
     for j0 in range(n + 1 - m + 1):
         if close(inner, u[j0 : j0 + m]):
-            return (f"the interior knots are parameters themselves; each interior knot is the "
-                    f"average of p = {p} consecutive parameters")
+            return _("the interior knots are parameters themselves; each interior knot is the "
+                     "average of p = {p} consecutive parameters").format(p=p)
     for width in range(1, p + 3):
         for start in range(0, 3):
             if m - 1 + start + width > u.size:  # the last window would run off the end
@@ -102,15 +114,16 @@ def _interior_hint(inner, u, p):
             cand = [u[j + start : j + start + width].mean() for j in range(m)]
             if close(inner, cand):
                 if width != p:
-                    return (f"you averaged {width} consecutive parameters; average p = {p} "
-                            "of them")
-                return ("right idea, wrong windows: the first interior knot averages "
-                        f"u_1..u_{p}, the next u_2..u_{p + 1}, and so on")
-    return (f"the interior knots are off: knot U_(j+p) is the mean of u_j..u_(j+p-1) for "
-            f"j = 1..n-p (n = {n}, p = {p})")
+                    return _("you averaged {width} consecutive parameters; average p = {p} "
+                             "of them").format(width=width, p=p)
+                return _("right idea, wrong windows: the first interior knot averages "
+                         "u_1..u_{p}, the next u_2..u_{p1}, and so on").format(p=p, p1=p + 1)
+    return _("the interior knots are off: knot U_(j+p) is the mean of u_j..u_(j+p-1) for "
+             "j = 1..n-p (n = {n}, p = {p})").format(n=n, p=p)
 
 
-@checker("global interpolation, task 3: a row of the collocation matrix")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("global interpolation, task 3: a row of the collocation matrix"))
 def collocation_row(answer, points=BSPLINE_POINTS, k=1, degree=3):
     """Check row k of N (N[k, i] = N_{i,p}(u_k)) for chord parameters and averaged knots."""
     with task_data("points, k, degree"):
@@ -120,61 +133,72 @@ def collocation_row(answer, points=BSPLINE_POINTS, k=1, degree=3):
         N = bs.collocation_matrix(u, U, degree, format="dense")
         if not 0 <= k < N.shape[0]:
             raise ValueError(f"k must be in 0..{N.shape[0] - 1}, got {k!r}")
-    values = to_array(answer, (N.shape[1],), f"your row {k}")
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    values = to_array(answer, (N.shape[1],), _("your row {k}").format(k=k))
     if close(values, N[k]):
-        return True, f"row {k} agrees with bspline.collocation_matrix (NURBS Book section 9.2.1)."
+        return True, _("row {k} agrees with bspline.collocation_matrix (NURBS Book section "
+                       "9.2.1).").format(k=k)
     others = [j for j in range(N.shape[0]) if j != k and close(values, N[j])]
     if others:
-        return False, f"that is row {others[0]}, the one of u_{others[0]}; row {k} is for u_{k}."
+        return False, _("that is row {j}, the one of u_{j}; row {k} is for u_{k}.").format(
+            j=others[0], k=k)
     if close(values, N[:, k]):
-        return False, ("that is a column: row k holds N_{0,p}(u_k), ..., N_{n,p}(u_k), all "
-                       "basis functions at one parameter.")
+        return False, _("that is a column: row k holds N_{0,p}(u_k), ..., N_{n,p}(u_k), all "
+                        "basis functions at one parameter.")
     uniform = bs.parameters(Q, "uniform")[k]
     if close(values, bs.collocation_matrix([uniform], U, degree, format="dense")[0]):
-        return False, (f"you evaluated at the uniform parameter u = {uniform:g}; this task "
-                       "uses the chord-length parameters of task 1.")
+        return False, _("you evaluated at the uniform parameter u = {uniform:g}; this task "
+                        "uses the chord-length parameters of task 1.").format(uniform=uniform)
     if np.allclose(values, 0) and np.isclose(u[k], U[-1]):
-        return False, (f"a row of zeros: at u_{k} = {u[k]:g} = U_m, the last knot, every "
-                       "half-open interval [U_j, U_(j+1)) of the Cox-de Boor recursion misses "
-                       "u, so all N_{i,0} are 0. The curve still has a point there: use the "
-                       "last nonempty span (NURBS Book A2.1 FindSpan returns it for u = U_m), "
-                       "or take the limit u -> 1 from the left.")
+        return False, _("a row of zeros: at u_{k} = {value:g} = U_m, the last knot, every "
+                        "half-open interval [U_j, U_(j+1)) of the Cox-de Boor recursion misses "
+                        "u, so all N_{{i,0}} are 0. The curve still has a point there: use the "
+                        "last nonempty span (NURBS Book A2.1 FindSpan returns it for u = U_m), "
+                        "or take the limit u -> 1 from the left.").format(k=k, value=u[k])
     if np.allclose(values, 0):
-        return False, ("a row of zeros: some N_{i,0} must be 1 at u_k (the one whose interval "
-                       "[U_i, U_(i+1)) holds u_k); find that span first.")
+        return False, _("a row of zeros: some N_{i,0} must be 1 at u_k (the one whose "
+                        "interval [U_i, U_(i+1)) holds u_k); find that span first.")
     if abs(values.sum() - 1) > 1e-6:
-        return False, (f"your row adds up to {values.sum():.6g}; B-spline basis functions form "
-                       "a partition of unity, so every row adds up to 1.")
+        return False, _("your row adds up to {total:.6g}; B-spline basis functions form "
+                        "a partition of unity, so every row adds up to 1.").format(
+                            total=values.sum())
     if np.any(values < -1e-12):
-        return False, "B-spline basis functions are never negative on their knot range."
+        return False, _("B-spline basis functions are never negative on their knot range.")
     if np.count_nonzero(np.abs(values) > 1e-12) > degree + 1:
-        return False, (f"at most p + 1 = {degree + 1} basis functions are nonzero at one u "
-                       "(find the knot span first).")
-    return False, ("the values are off: find the span U_s <= u_k < U_(s+1), then run the "
-                   "Cox-de Boor recursion N_{i,0} -> N_{i,p} (NURBS Book A2.2).")
+        return False, _("at most p + 1 = {count} basis functions are nonzero at one u "
+                        "(find the knot span first).").format(count=degree + 1)
+    return False, _("the values are off: find the span U_s <= u_k < U_(s+1), then run the "
+                    "Cox-de Boor recursion N_{i,0} -> N_{i,p} (NURBS Book A2.2).")
 
 
-@checker("global interpolation, task 4: the control points")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("global interpolation, task 4: the control points"))
 def control_points(answer, points=BSPLINE_POINTS, degree=3):
     """Check the control points P of the interpolating curve (solve N P = Q)."""
     with task_data("points, degree"):
         Q = np.asarray(points, dtype=float)
         curve = bs.interpolate_bspline(Q, degree=degree)
-    values = to_array(answer, Q.shape, "your control points")
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    values = to_array(answer, Q.shape, _("your control points"))
     correct = curve.control_points
     if close(values, correct):
-        return True, "P agrees with interpolate_bspline(points).control_points (A9.1)."
+        return True, _("P agrees with interpolate_bspline(points).control_points (A9.1).")
     if close(values, Q):
-        return False, ("these are the data points: a B-spline curve does not pass through its "
-                       "control points, so P comes from solving N P = Q.")
+        return False, _("these are the data points: a B-spline curve does not pass through its "
+                        "control points, so P comes from solving N P = Q.")
     if close(values, bs.interpolate_bspline(Q, degree, "uniform").control_points):
-        return False, ("you used uniform parameters; this task uses chord-length parameters "
-                       "(task 1) and their averaged knots.")
+        return False, _("you used uniform parameters; this task uses chord-length parameters "
+                        "(task 1) and their averaged knots.")
     u, U = curve.params, curve.knots
     N = bs.collocation_matrix(u, U, degree, format="dense")
     if close(values, np.linalg.solve(N.T, Q)):
-        return False, "you solved with N transposed: row k of N belongs to data point Q_k."
+        return False, _("you solved with N transposed: row k of N belongs to data point Q_k.")
     bad = [f"P_{i}" for i in range(len(Q)) if not close(values[i], correct[i])]
-    return False, (f"{join_names(bad)} {'is' if len(bad) == 1 else 'are'} off: the curve "
-                   "through your P misses the data points; solve N P = Q with N from task 3.")
+    return False, ngettext("{names} is off: the curve through your P misses the data points; "
+                           "solve N P = Q with N from task 3.",
+                           "{names} are off: the curve through your P misses the data points; "
+                           "solve N P = Q with N from task 3.", len(bad)).format(
+                               names=join_names(bad))
 

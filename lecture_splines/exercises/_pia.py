@@ -13,6 +13,8 @@ import numpy as np
 
 from .. import bspline as bs
 from .. import pia
+from ..i18n import N_
+from ..i18n import gettext as _
 from ._core import checker, close, task_data, to_array
 
 __all__ = ["PIA_POINTS", "pia_iterations", "pia_optimal_weight", "pia_rate", "pia_step"]
@@ -39,7 +41,8 @@ def _near(a, b):
     return math.isclose(a, b, rel_tol=RTOL, abs_tol=1e-6)
 
 
-@checker("PIA, task 1: one PIA step")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("PIA, task 1: one PIA step"))
 def pia_step(answer, points=PIA_POINTS, degree=3):
     """Check P^1 = P^0 + (Q - N P^0), P^0 = Q, for chord parameters and averaged knots."""
     with task_data("points, degree"):
@@ -47,45 +50,51 @@ def pia_step(answer, points=PIA_POINTS, degree=3):
         u = bs.parameters(Q, "chord")
         N = bs.collocation_matrix(u, bs.averaged_knots(u, degree), degree, format="dense")
         correct = pia.pia_fit(Q, degree, max_iter=1, tol=1e-300).history[1]
-    values = to_array(answer, Q.shape, "your P^1")
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    values = to_array(answer, Q.shape, _("your P^1"))
     if close(values, correct):
-        return True, "P^1 agrees with pia_fit(points, max_iter=1).history[1]."
+        return True, _("P^1 agrees with pia_fit(points, max_iter=1).history[1].")
     if close(values, Q):
-        return False, "that is P^0 = Q; one step moves every control point by its residual."
+        return False, _("that is P^0 = Q; one step moves every control point by its residual.")
     if close(values, Q - (Q - N @ Q)):
-        return False, ("wrong direction: the step adds the residual Q_i - C(u_i), moving each "
-                       "control point towards its data point.")
+        return False, _("wrong direction: the step adds the residual Q_i - C(u_i), moving each "
+                        "control point towards its data point.")
     if close(values, N @ Q):
-        return False, ("that is the curve at the parameters, C^0(u_i) = N P^0; the new control "
-                       "points are P^0 plus the residuals Q - N P^0.")
+        return False, _("that is the curve at the parameters, C^0(u_i) = N P^0; the new control "
+                        "points are P^0 plus the residuals Q - N P^0.")
     if close(values, Q + (Q - N.T @ Q)):
-        return False, "you used N transposed: row i of N gives the curve point C(u_i)."
-    return False, ("not P^1: compute the curve points C^0(u_i) = N P^0, the residuals "
-                   "Q - C^0(u_i), and add them to P^0.")
+        return False, _("you used N transposed: row i of N gives the curve point C(u_i).")
+    return False, _("not P^1: compute the curve points C^0(u_i) = N P^0, the residuals "
+                    "Q - C^0(u_i), and add them to P^0.")
 
 
-@checker("PIA, task 2: the PIA rate")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("PIA, task 2: the PIA rate"))
 def pia_rate(answer, points=PIA_POINTS, degree=3):
     """Check rho(I - N), the rate of plain PIA (at least 3 significant digits)."""
     with task_data("points, degree"):
         s = _spectrum(_key(points), degree)
-    value = _number(answer, "your rate")
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    value = _number(answer, _("your rate"))
     if _near(value, s.rho):
-        return True, ("rho(I - N) agrees with pia_spectrum(points).rho; the residual shrinks "
-                      "by this factor per step.")
+        return True, _("rho(I - N) agrees with pia_spectrum(points).rho; the residual shrinks "
+                       "by this factor per step.")
     if _near(value, s.lambda_max) or _near(value, max(abs(s.eigenvalues))):
-        return False, ("that is the spectral radius of N itself; the error of PIA is multiplied "
-                       "by I - N each step, so take the eigenvalues of I - N.")
+        return False, _("that is the spectral radius of N itself; the error of PIA is multiplied "
+                        "by I - N each step, so take the eigenvalues of I - N.")
     if _near(value, s.lambda_min):
-        return False, ("that is the smallest eigenvalue of N; the rate is the spectral radius "
-                       "of I - N, whose eigenvalues are 1 - lambda.")
+        return False, _("that is the smallest eigenvalue of N; the rate is the spectral radius "
+                        "of I - N, whose eigenvalues are 1 - lambda.")
     if _near(value, s.rho_opt):
-        return False, "that is the rate of the weighted PIA with omega*; this task asks for omega = 1."
+        return False, _("that is the rate of the weighted PIA with omega*; this task asks for "
+                        "omega = 1.")
     if value >= 1 or value < 0:
-        return False, ("a spectral radius is >= 0, and PIA converges, so rho(I - N) < 1: take "
-                       "the largest |1 - lambda| over the eigenvalues lambda of N.")
-    return False, ("not rho(I - N): compute the eigenvalues lambda of N (numpy.linalg.eigvals) "
-                   "and take the largest |1 - lambda|.")
+        return False, _("a spectral radius is >= 0, and PIA converges, so rho(I - N) < 1: take "
+                        "the largest |1 - lambda| over the eigenvalues lambda of N.")
+    return False, _("not rho(I - N): compute the eigenvalues lambda of N (numpy.linalg.eigvals) "
+                    "and take the largest |1 - lambda|.")
 
 
 def smallest_steps(rho: float, factor: float) -> int:
@@ -98,7 +107,8 @@ def smallest_steps(rho: float, factor: float) -> int:
     return k
 
 
-@checker("PIA, task 3: predicted number of steps")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("PIA, task 3: predicted number of steps"))
 def pia_iterations(answer, points=PIA_POINTS, degree=3, factor=1e-6):
     """Check the smallest whole k with rho^k <= factor (rho = rho(I - N)); only that
     integer passes."""
@@ -107,51 +117,58 @@ def pia_iterations(answer, points=PIA_POINTS, degree=3, factor=1e-6):
             raise ValueError(f"factor must be in (0, 1), got {factor!r}")
         s = _spectrum(_key(points), degree)
         k = smallest_steps(s.rho, factor)
-    value = _number(answer, "your number of steps")
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    value = _number(answer, _("your number of steps"))
     if value != math.floor(value):
-        return False, ("a number of steps is a whole number: round the ratio of logarithms "
-                       "up to the next integer.")
+        return False, _("a number of steps is a whole number: round the ratio of logarithms "
+                        "up to the next integer.")
     value = int(value)
     if value == k:
-        return True, (f"rho^k <= {factor:g} needs k = log({factor:g}) / log(rho) steps, rounded "
-                      "up (pia_fit shows how close the prediction is).")
+        return True, _("rho^k <= {factor:g} needs k = log({factor:g}) / log(rho) steps, rounded "
+                       "up (pia_fit shows how close the prediction is).").format(factor=factor)
     if value < 0:
-        return False, ("a negative count: log(rho) < 0, so dividing by it flips the "
-                       "inequality rho^k <= factor.")
+        return False, _("a negative count: log(rho) < 0, so dividing by it flips the "
+                        "inequality rho^k <= factor.")
     if value == k - 1:
-        return False, (f"one step short: with this k, rho^k is still larger than {factor:g}; "
-                       "round the ratio of logarithms up, not down.")
+        return False, _("one step short: with this k, rho^k is still larger than {factor:g}; "
+                        "round the ratio of logarithms up, not down.").format(factor=factor)
     if value > k and s.rho ** (value - 1) <= factor:
-        return False, (f"that many steps are enough, but fewer are too: the task asks for the "
-                       f"smallest k with rho^k <= {factor:g}.")
+        return False, _("that many steps are enough, but fewer are too: the task asks for the "
+                        "smallest k with rho^k <= {factor:g}.").format(factor=factor)
     mixed = (math.log(factor) / math.log10(s.rho), math.log10(factor) / math.log(s.rho))
     if any(abs(value - m) <= 1 for m in mixed):
-        return False, "you mixed logarithm bases: use the same logarithm above and below."
+        return False, _("you mixed logarithm bases: use the same logarithm above and below.")
     if abs(value - math.log(factor) / math.log(s.rho_opt)) <= 1:
-        return False, "that is the count for the weighted PIA (rho of omega*); use rho(I - N) of task 2."
-    return False, (f"solve rho^k <= {factor:g} for k with logarithms, with rho = rho(I - N) "
-                   "from task 2.")
+        return False, _("that is the count for the weighted PIA (rho of omega*); use rho(I - N) "
+                        "of task 2.")
+    return False, _("solve rho^k <= {factor:g} for k with logarithms, with rho = rho(I - N) "
+                    "from task 2.").format(factor=factor)
 
 
-@checker("PIA, task 4: the optimal weight")
+# TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
+@checker(N_("PIA, task 4: the optimal weight"))
 def pia_optimal_weight(answer, points=PIA_POINTS, degree=3):
     """Check omega* minimising rho(I - omega N) (at least 3 significant digits)."""
     with task_data("points, degree"):
         s = _spectrum(_key(points), degree)
-    value = _number(answer, "your omega")
+    # TRANSLATORS: the subject of _core's messages about an unreadable answer,
+    # e.g. "{what} should have shape ..."
+    value = _number(answer, _("your omega"))
     if _near(value, s.omega_opt):
-        return True, (f"omega* agrees with pia_spectrum(points).omega_opt; the rate drops "
-                      f"from {s.rho:.4f} to {s.rho_opt:.4f}.")
+        return True, _("omega* agrees with pia_spectrum(points).omega_opt; the rate drops "
+                       "from {rho:.4f} to {rho_opt:.4f}.").format(rho=s.rho, rho_opt=s.rho_opt)
     if not 0 < value < 2:
-        return False, ("with omega outside (0, 2) PIA diverges: |1 - omega lambda_max| >= 1 "
-                       "since lambda_max = 1.")
+        return False, _("with omega outside (0, 2) PIA diverges: |1 - omega lambda_max| >= 1 "
+                        "since lambda_max = 1.")
     if _near(value, 1 / s.lambda_min):
-        return False, ("that makes 1 - omega lambda_min zero but makes |1 - omega lambda_max| "
-                       "large; the best omega balances the two extreme eigenvalues.")
+        return False, _("that makes 1 - omega lambda_min zero but makes |1 - omega lambda_max| "
+                        "large; the best omega balances the two extreme eigenvalues.")
     if _near(value, 1.0):
-        return False, "omega = 1 is plain PIA; a larger weight does better here."
+        return False, _("omega = 1 is plain PIA; a larger weight does better here.")
     rate = s.rate(value)
-    return False, (f"with your omega the rate is {rate:.4f}, but it can be smaller: choose "
-                   "omega so that |1 - omega lambda_min| = |1 - omega lambda_max|.")
+    return False, _("with your omega the rate is {rate:.4f}, but it can be smaller: choose "
+                    "omega so that |1 - omega lambda_min| = |1 - omega lambda_max|.").format(
+                        rate=rate)
 
 

@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..i18n import gettext as _
+
 __all__ = ["EXAMPLE_ID", "TaskData", "bspline", "catmull_rom", "grading_student_id",
            "natural", "pia", "seed", "student_id"]
 
@@ -39,7 +41,9 @@ class TaskData(dict):
 
     def __repr__(self) -> str:
         who = self.get("student_id", "?")
-        lines = [f"task data for student id {who!r}:"]
+        # TRANSLATORS: the heading of the task data shown under the setup cell; {id} is the
+        # student id in quotes (or 'example' while STUDENT_ID is still ...)
+        lines = [_("task data for student id {id}:").format(id=repr(who))]
         for key, value in self.items():
             if key == "student_id":
                 continue
