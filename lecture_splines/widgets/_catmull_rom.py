@@ -8,6 +8,8 @@ import numpy as np
 
 from .. import catmull_rom as _cr
 from .. import style
+from ..i18n import N_
+from ..i18n import gettext as _
 from .._validate import check_choice, check_real
 from ._core import PointEditor
 
@@ -20,7 +22,7 @@ SAMPLES_PER_SEGMENT = 40
 class CatmullRomUI(PointEditor):
     """See :func:`catmull_rom_ui`."""
 
-    title = "Catmull-Rom curve"
+    title = N_("Catmull-Rom curve")
 
     def __init__(self, points=None, *, tau=0.5, ends="lecture", show_tangents=False, **kw):
         self._tau0 = check_real(tau, "tau")
@@ -30,12 +32,13 @@ class CatmullRomUI(PointEditor):
 
     def _build(self):
         lo, hi = min(TAU_RANGE[0], self._tau0), max(TAU_RANGE[1], self._tau0)
-        self._slider("tau", w.FloatSlider, self._tau0, lo, hi, 0.05, "tension τ", ".2f")
-        self._dropdown("ends", list(_cr.ENDS), self._ends0, "ends")
-        self._toggle("tangents", self._tangents0, "tangent vectors")
-        self._line(self.ax, "curve", **style.kw("curve", label="Catmull-Rom curve"))
+        self._slider("tau", w.FloatSlider, self._tau0, lo, hi, 0.05, _("tension τ"), ".2f")
+        # TRANSLATORS: label of the dropdown choosing the end rule (lecture, closed, reflected)
+        self._dropdown("ends", list(_cr.ENDS), self._ends0, _("ends"))
+        self._toggle("tangents", self._tangents0, _("tangent vectors"))
+        self._line(self.ax, "curve", **style.kw("curve", label=_("Catmull-Rom curve")))
         self._line(self.ax, "tangents", lambda: self.controls["tangents"].value,
-                   **style.kw("tangent", label="tangents τ(pᵢ₊₁ − pᵢ₋₁)"))
+                   **style.kw("tangent", label=_("tangents τ(pᵢ₊₁ − pᵢ₋₁)")))
 
     def _compute(self):
         cr = _cr.CatmullRom(self._points, tau=self.controls["tau"].value, ends=self.controls["ends"].value)
@@ -53,8 +56,9 @@ class CatmullRomUI(PointEditor):
 
     def _caption_parts(self):
         c = self.controls
-        return [f"τ = {c['tau'].value:.2f}", f"ends = {c['ends'].value}",
-                f"tangents {'on' if c['tangents'].value else 'off'}"]
+        # TRANSLATORS: caption parts; {ends} is the code's value (lecture, closed, reflected)
+        return [f"τ = {c['tau'].value:.2f}", _("ends = {ends}").format(ends=c["ends"].value),
+                _("tangents on") if c["tangents"].value else _("tangents off")]
 
 
 def catmull_rom_ui(*, points=None, tau=0.5, ends="lecture", show_tangents=False, show_previous=False,
