@@ -68,6 +68,8 @@ from matplotlib.lines import Line2D
 
 from .. import style
 from .._validate import as_points, as_real_array
+from ..i18n import gettext as _
+from ..i18n import ngettext
 
 __all__ = ["PointEditor", "FIGSIZE", "DPI", "ipympl_available"]
 
@@ -232,9 +234,12 @@ class PointEditor:
         self.fig.subplots_adjust(**MARGINS)
         self._build()
         # The curve as it was before the last edit: under the curve, above the rest.
-        self._toggle("previous", self._show_previous0, "previous curve")
-        self._line(self.ax, "previous", self._previous_shown, **style.kw("previous", label="before the last edit"))
-        self._points_line = self._line(self.ax, "points", None, **style.kw("data", label="data points"))
+        # TRANSLATORS: checkbox of every demo: also draw the curve as it was before the last edit
+        self._toggle("previous", self._show_previous0, _("previous curve"))
+        # TRANSLATORS: legend entry of that earlier curve (the points before the last drag or edit)
+        previous_label = _("before the last edit")
+        self._line(self.ax, "previous", self._previous_shown, **style.kw("previous", label=previous_label))
+        self._points_line = self._line(self.ax, "points", None, **style.kw("data", label=_("data points")))
 
     # ------------------------------------------------------------- subclass API
     def _build(self):
@@ -365,9 +370,10 @@ class PointEditor:
 
     def _make_common_widgets(self):
         for name, label, action in (
-            ("add", "add point", lambda _: self.add_point()),
-            ("remove", "remove point", lambda _: self.remove_point()),
-            ("reset", "reset points", lambda _: self.reset()),
+            # TRANSLATORS: button texts (imperative): insert / delete a data point, restore the initial points
+            ("add", _("add point"), lambda button: self.add_point()),
+            ("remove", _("remove point"), lambda button: self.remove_point()),
+            ("reset", _("reset points"), lambda button: self.reset()),
         ):
             b = w.Button(description=label, layout=w.Layout(width="auto"))
             b.add_class(f"ls-button-{name}")
@@ -456,7 +462,8 @@ class PointEditor:
         except ValueError as exc:
             self._invalid(str(exc))
         except Exception as exc:  # a bug in the numerics must not kill the demo
-            self._invalid(f"unexpected error ({type(exc).__name__}): {exc}")
+            # TRANSLATORS: the demo's message line; {name} is a Python exception class, {error} its message
+            self._invalid(_("unexpected error ({name}): {error}").format(name=type(exc).__name__, error=exc))
         else:
             self.state, self.valid, self.message = state, True, ""
             self._apply(state)
@@ -477,10 +484,13 @@ class PointEditor:
 
     def caption_text(self) -> str:
         parts = list(self._caption_parts())
-        parts.append(f"previous {'on' if self.controls['previous'].value else 'off'}")
-        parts.append(f"{len(self._points)} points")
+        # TRANSLATORS: caption of every demo: the checkbox "previous curve" is on / off
+        parts.append(_("previous on") if self.controls["previous"].value else _("previous off"))
+        m = len(self._points)
+        parts.append(ngettext("{m} point", "{m} points", m).format(m=m))
         if self.message:
-            parts.append("invalid")
+            # TRANSLATORS: caption of every demo when the points give no valid curve (the reason is shown below it)
+            parts.append(_("invalid"))
         return " · ".join(parts)
 
     # ---------------------------------------------------------------- internals
@@ -548,7 +558,7 @@ class PointEditor:
 
     def _invalid(self, text):
         self.state, self.valid, self.message = None, False, text
-        for artist, _ in self._curves.values():
+        for artist, _shown in self._curves.values():
             artist.set_visible(False)
 
     def _set_view(self) -> bool:

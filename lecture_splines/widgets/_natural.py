@@ -10,16 +10,34 @@ from matplotlib.patches import Rectangle
 from .. import natural as _nat
 from .. import style
 from .._validate import check_choice, check_int
+from ..i18n import N_
+from ..i18n import gettext as _
 from ._core import PointEditor
 
-#: The functions to interpolate, on [-1, 1].
+#: The functions to interpolate, on [-1, 1]: key -> (label, f). The labels are the
+#: English text of the dropdown (translated where shown: ``gettext(label)``).
 FUNCTIONS = {
     "sin": (r"sin(πx)", lambda x: np.sin(np.pi * x)),
-    "runge": ("Runge 1/(1+25x²)", lambda x: 1.0 / (1.0 + 25.0 * x * x)),
+    # TRANSLATORS: choice of the function f in the natural spline demo
+    "runge": (N_("Runge 1/(1+25x²)"), lambda x: 1.0 / (1.0 + 25.0 * x * x)),
     "abs": ("|x|", np.abs),
-    "step": ("step (0 for x < 0, 1 for x ≥ 0)", lambda x: np.where(x < 0, 0.0, 1.0)),
+    # TRANSLATORS: choice of the function f: the unit step function
+    "step": (N_("step (0 for x < 0, 1 for x ≥ 0)"), lambda x: np.where(x < 0, 0.0, 1.0)),
 }
 NODES = ("uniform", "chebyshev", "random")
+#: The node placements as the dropdown shows them (translated where shown).
+NODE_LABELS = {
+    # TRANSLATORS: placement of the nodes (dropdown "placement"): equally spaced
+    "uniform": N_("uniform"),
+    # TRANSLATORS: placement of the nodes: the Chebyshev nodes (roots of T_n)
+    "chebyshev": N_("chebyshev"),
+    # TRANSLATORS: placement of the nodes: random (seeded)
+    "random": N_("random"),
+}
+#: The caption's part for f and for the placement (whole phrases: each translated as one).
+F_CAPTIONS = {"sin": "f = sin", "runge": N_("f = runge"), "abs": "f = abs", "step": N_("f = step")}
+NODE_CAPTIONS = {"uniform": N_("nodes = uniform"), "chebyshev": N_("nodes = chebyshev"),
+                 "random": N_("nodes = random")}
 SHOW = ("f", "error", "d1", "d2")
 SHOW_ALIASES = {"S'": "d1", "S''": "d2", "f - S": "error", "f − S": "error"}
 SHOW_LABELS = {"f": "f", "error": "f − S", "d1": "S'", "d2": "S''"}
@@ -70,14 +88,22 @@ class NaturalSplineUI(PointEditor):
     # -------------------------------------------------------------- building
     def _build(self):
         c = self.controls
-        self._dropdown("f", [(label, key) for key, (label, _) in FUNCTIONS.items()], self._f0, "f")
+        self._dropdown("f", [(_(label), key) for key, (label, _f) in FUNCTIONS.items()], self._f0, "f")
         self._slider("n", w.IntSlider, min(max(self._n0, N_RANGE[0]), max(N_RANGE[1], self._n0)),
-                     N_RANGE[0], max(N_RANGE[1], self._n0), 1, "nodes n")
-        self._dropdown("nodes", list(NODES), self._nodes0, "placement")
+                     N_RANGE[0], max(N_RANGE[1], self._n0), 1,
+                     # TRANSLATORS: slider of the number of nodes n
+                     _("nodes n"))
+        # TRANSLATORS: dropdown of the node placement (uniform, Chebyshev, random)
+        self._dropdown("nodes", [(_(NODE_LABELS[key]), key) for key in NODES], self._nodes0, _("placement"))
         for key in SHOW:
-            self._toggle(f"show_{key}", key in self._show0, f"show {SHOW_LABELS[key]}")
-        self._toggle("beyond", self._beyond0, "beyond [a, b]")
-        self._dropdown("drag", [("drag y only", "y"), ("drag x and y", "xy")], self._drag0, "edit")
+            # TRANSLATORS: checkbox: draw the curve {curve} (f, f − S, S' or S'')
+            self._toggle(f"show_{key}", key in self._show0, _("show {curve}").format(curve=SHOW_LABELS[key]))
+        # TRANSLATORS: checkbox: show the spline outside [a, b] (its tangent lines)
+        self._toggle("beyond", self._beyond0, _("beyond [a, b]"))
+        # TRANSLATORS: dropdown "edit": a drag moves a node vertically only, or freely
+        drags = [(_("drag y only"), "y"), (_("drag x and y"), "xy")]
+        # TRANSLATORS: dropdown of how a drag edits the nodes ("drag y only" / "drag x and y")
+        self._dropdown("drag", drags, self._drag0, _("edit"))
 
         ax, bax = self.axes
         beyond = lambda: c["beyond"].value  # noqa: E731
@@ -85,10 +111,11 @@ class NaturalSplineUI(PointEditor):
         # animated: they change only when an end node moves sideways (full draw).
         self._shades = [ax.add_patch(Rectangle((0, 0), 0, 1, transform=ax.get_xaxis_transform(),
                                                color="0.92", zorder=0, visible=False))
-                        for _ in range(2)]
+                        for _side in range(2)]
         self._line(ax, "f", lambda: c["show_f"].value, **style.kw("function", label="f"))
-        self._line(ax, "S", **style.kw("curve", label="S on [a, b]"))
-        self._line(ax, "S_beyond", beyond, **style.kw("curve", ls="--", label="tangent beyond"))
+        self._line(ax, "S", **style.kw("curve", label=_("S on [a, b]")))
+        # TRANSLATORS: legend: S beyond [a, b], i.e. the tangent lines at a and at b (dashed)
+        self._line(ax, "S_beyond", beyond, **style.kw("curve", ls="--", label=_("tangent beyond")))
         self._line(bax, "error", lambda: c["show_error"].value, **style.kw("error", label="f − S"))
         self._line(bax, "d1", lambda: c["show_d1"].value, **style.kw("d1", label="S'"))
         self._line(bax, "d2", lambda: c["show_d2"].value, **style.kw("d2", label="S''"))
@@ -196,9 +223,13 @@ class NaturalSplineUI(PointEditor):
     def _caption_parts(self):
         c = self.controls
         shown = [SHOW_LABELS[k] for k in SHOW if c[f"show_{k}"].value]
-        parts = [f"f = {c['f'].value}", f"n = {c['n'].value}", f"nodes = {c['nodes'].value}",
-                 f"show = {', '.join(shown) or 'S only'}", f"beyond {'on' if c['beyond'].value else 'off'}",
-                 f"drag = {c['drag'].value}"]
+        parts = [_(F_CAPTIONS[c["f"].value]), f"n = {c['n'].value}", _(NODE_CAPTIONS[c["nodes"].value]),
+                 # TRANSLATORS: caption: the curves drawn besides S ({curves}: "f, f − S"; none: "S only")
+                 _("show = {curves}").format(curves=", ".join(shown) or _("S only")),
+                 # TRANSLATORS: caption: the checkbox "beyond [a, b]" is on / off
+                 _("beyond on") if c["beyond"].value else _("beyond off"),
+                 # TRANSLATORS: caption: how a drag moves a node, {drag} is "y" or "xy"
+                 _("drag = {drag}").format(drag=c["drag"].value)]
         if self.valid:
             parts.append(f"max|f − S| = {self.state.max_error:.3e}")
         return parts
