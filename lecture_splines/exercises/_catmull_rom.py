@@ -13,6 +13,8 @@ import numpy as np
 import sympy as sp
 
 from ..symbolic import catmull_rom as cr
+from ..i18n import N_, ngettext
+from ..i18n import gettext as _
 from ._parse import NotAnAnswer, parse_answer
 from ._core import AnswerError, checker, close, join_names, same, task_data, to_array, to_expr
 
@@ -50,13 +52,13 @@ def _variants() -> tuple[tuple[str, dict], ...]:
     tau, p_im2, p_im1, p_i, p_ip1 = cr.tau, cr.p_im2, cr.p_im1, cr.p_i, cr.p_ip1
     wrong_rhs = [
         (1, p_ip1,
-         "you used p(1) = p_{i+1}, as the printed slide's line \"c0 + c1 + c2 + c3 = "
-         "p_{i+1}\" does; that line is a misprint: the segment ends at p_i, so use the "
-         "condition p(1) = p_i"),
+         N_("you used p(1) = p_{i+1}, as the printed slide's line \"c0 + c1 + c2 + c3 = "
+            "p_{i+1}\" does; that line is a misprint: the segment ends at p_i, so use the "
+            "condition p(1) = p_i")),
         (2, tau * (p_im2 - p_i),
-         "check the sign of the tangent in p'(0) = tau (p_i - p_{i-2})"),
+         N_("check the sign of the tangent in p'(0) = tau (p_i - p_{i-2})")),
         (3, tau * (p_im1 - p_ip1),
-         "check the sign of the tangent in p'(1) = tau (p_{i+1} - p_{i-1})"),
+         N_("check the sign of the tangent in p'(1) = tau (p_{i+1} - p_{i-1})")),
     ]
     out = []
     for row, rhs, hint in wrong_rhs:
@@ -75,16 +77,17 @@ def _weights(expr: sp.Expr, what: str) -> dict:
     """The weight of each point in a linear combination of the points."""
     expr = sp.expand(expr)
     if cr.u in expr.free_symbols:
-        raise AnswerError(f"{what} depends on u; a coefficient c_k is a number (a weight "
-                          "per point), not a function of u")
+        raise AnswerError(_("{what} depends on u; a coefficient c_k is a number (a weight "
+                            "per point), not a function of u").format(what=what))
     try:
         poly = sp.Poly(expr, *cr.points)
     except sp.PolynomialError:
-        raise AnswerError(f"{what} must be a linear combination of p_{{i-2}}, p_{{i-1}}, "
-                          "p_i, p_{i+1} (with weights in tau)") from None
+        raise AnswerError(_("{what} must be a linear combination of p_{{i-2}}, p_{{i-1}}, "
+                            "p_i, p_{{i+1}} (with weights in tau)").format(what=what)) from None
     if poly.total_degree() > 1:
-        raise AnswerError(f"{what} is not linear in the points (it has a product or a power "
-                          "of points); every term should be (a weight) * (one point)")
+        raise AnswerError(_("{what} is not linear in the points (it has a product or a power "
+                            "of points); every term should be (a weight) * (one point)").format(
+            what=what))
     weights = {p: poly.coeff_monomial(p) for p in cr.points}
     weights[1] = poly.coeff_monomial(1)
     return weights
@@ -101,35 +104,40 @@ def _weight_report(k: int, answer: dict, correct: dict) -> str:
     name = f"c{k}"
     parts = []
     if answer[1] != 0:
-        parts.append(f"your {name} has a term without any point in it; every term must "
-                     "contain exactly one of the four points")
+        parts.append(_("your {name} has a term without any point in it; every term must "
+                       "contain exactly one of the four points").format(name=name))
     if not wrong:
         return "; ".join(parts) + "."
-    off = join_names([f"{_point_name(p)}'s" for p in wrong])
-    verb = "weight is" if len(wrong) == 1 else "weights are"
+    # TRANSLATORS: a point's weight, e.g. "p_i's" (weight); Polish: the name alone
+    off = join_names([_("{point}'s").format(point=_point_name(p)) for p in wrong])
     if right:
         good = join_names([_point_name(p) for p in right])
-        parts.append(f"your {name} has the right weight{'s' if len(right) > 1 else ''} "
-                     f"of {good}, but {off} {verb} off")
+        has = ngettext("your {name} has the right weight of {points}",
+                       "your {name} has the right weights of {points}",
+                       len(right)).format(name=name, points=good)
+        bad = ngettext("{points} weight is off", "{points} weights are off",
+                       len(wrong)).format(points=off)
+        parts.append(_("{right}, but {wrong}").format(right=has, wrong=bad))
     else:
-        parts.append(f"all four weights of your {name} are off")
+        parts.append(_("all four weights of your {name} are off").format(name=name))
     strong = [cond for cond, pts in CONDITIONS if pts <= set(wrong)]
     weak = [cond for cond, pts in CONDITIONS if pts & set(wrong)]
     suspects = strong or weak
-    parts.append("check condition " + " and condition ".join(suspects))
+    parts.append(_("check condition {conditions}").format(
+        conditions=_(" and condition ").join(suspects)))
     tau_free = [p for p in wrong if not sp.S(answer[p]).has(cr.tau)
                 and sp.S(correct[p]).has(cr.tau)]
     at_half = [p for p in wrong if same(sp.S(answer[p]), correct[p].subs(cr.tau, sp.Rational(1, 2)))]
     if tau_free and len(at_half) == len(wrong):
-        parts.append("your weights are right only for tau = 1/2: keep tau as a symbol")
+        parts.append(_("your weights are right only for tau = 1/2: keep tau as a symbol"))
     elif tau_free:
-        parts.append(f"{join_names([_point_name(p) for p in tau_free])} should have a weight "
-                     "that depends on tau")
+        parts.append(_("{points} should have a weight that depends on tau").format(
+            points=join_names([_point_name(p) for p in tau_free])))
     return "; ".join(parts) + "."
 
 
 def _check_coefficient(k: int, answer):
-    what = f"your c{k}"
+    what = _("your c{k}").format(k=k)
     names = dict(NAMES)
     names.update({f"c{j}": cr.c[j] for j in range(k)})  # earlier c's may be used
     names["u"] = cr.u  # only to say that c_k must not depend on it
@@ -142,27 +150,29 @@ def _check_coefficient(k: int, answer):
     correct = derived[cr.c[k]]
     weights = _weights(expr, what)  # says so first if the answer has the wrong form
     if same(expr, correct):
-        return True, (f"c{k} = {sp.factor_terms(sp.collect(expr, cr.points))} agrees with "
-                      "the derivation (lecture_splines.symbolic.catmull_rom).")
+        return True, _("c{k} = {expr} agrees with the derivation "
+                       "(lecture_splines.symbolic.catmull_rom).").format(
+            k=k, expr=sp.factor_terms(sp.collect(expr, cr.points)))
     if same(expr, -correct):
-        return False, f"{what} has the opposite sign: check the signs when you eliminate."
+        return False, _("{what} has the opposite sign: check the signs when you "
+                        "eliminate.").format(what=what)
     for hint, variant in _variants():
         if same(expr, variant[cr.c[k]]):
-            return False, f"{what} is not right: {hint}."
+            return False, _("{what} is not right: {hint}.").format(what=what, hint=_(hint))
     if not expr.has(cr.tau):
-        return False, (f"{what} does not contain tau, but c{k} should: the tangent "
-                       "conditions p'(0) and p'(1) bring tau in.")
+        return False, _("{what} does not contain tau, but c{k} should: the tangent "
+                        "conditions p'(0) and p'(1) bring tau in.").format(what=what, k=k)
     return False, _weight_report(k, weights, correct_weights)
 
 
-@checker("Catmull-Rom, task 1: c2")
+@checker(N_("Catmull-Rom, task 1: c2"))
 def catmull_rom_c2(answer):
     """Check c2 of a Catmull-Rom segment: an expression in p_im2, p_im1, p_i, p_ip1, tau
     (c0, c1 allowed)."""
     return _check_coefficient(2, answer)
 
 
-@checker("Catmull-Rom, task 2: c3")
+@checker(N_("Catmull-Rom, task 2: c3"))
 def catmull_rom_c3(answer):
     """Check c3 of a Catmull-Rom segment: an expression in p_im2, p_im1, p_i, p_ip1, tau
     (c0, c1, c2 allowed)."""
@@ -179,10 +189,11 @@ def _matrix_entries(answer) -> list[list[sp.Expr]]:
     if not isinstance(answer, (list, tuple)) or len(answer) != 4 or any(
         not isinstance(r, (list, tuple)) or len(r) != 4 for r in answer
     ):
-        raise AnswerError("M should be 4 rows of 4 entries (rows c0..c3, columns "
-                          "p_{i-2}, p_{i-1}, p_i, p_{i+1}), e.g. a list of 4 lists")
+        raise AnswerError(_("M should be 4 rows of 4 entries (rows c0..c3, columns "
+                            "p_{i-2}, p_{i-1}, p_i, p_{i+1}), e.g. a list of 4 lists"))
     names = {"tau": cr.tau}
-    return [[to_expr(e, names, what=f"entry ({i}, {j})") for j, e in enumerate(row)]
+    return [[to_expr(e, names, what=_("entry ({i}, {j})").format(i=i, j=j))
+             for j, e in enumerate(row)]
             for i, row in enumerate(answer)]
 
 
@@ -191,11 +202,11 @@ def to_expr_list(text: str):
     try:
         return parse_answer(text, {"tau": cr.tau})
     except NotAnAnswer as exc:
-        raise AnswerError(f"M could not be read ({exc}); write it as "
-                          "\"[[a, b, c, d], [...], [...], [...]]\"") from None
+        raise AnswerError(_("M could not be read ({error}); write it as "
+                            "\"[[a, b, c, d], [...], [...], [...]]\"").format(error=exc)) from None
 
 
-@checker("Catmull-Rom, task 3: the basis matrix M(tau)")
+@checker(N_("Catmull-Rom, task 3: the basis matrix M(tau)"))
 def catmull_rom_matrix(answer, tau=None):
     """Check M(tau): 4x4, row k the weights of p_{i-2}..p_{i+1} in c_k; entries may be
     SymPy expressions in tau, strings or numbers. With a number ``tau`` the task asks
@@ -210,36 +221,40 @@ def catmull_rom_matrix(answer, tau=None):
     if tau is not None:
         A = A.subs(cr.tau, sp.nsimplify(tau))
         if A.free_symbols:
-            raise AnswerError("with a number for tau, M has number entries")
+            raise AnswerError(_("with a number for tau, M has number entries"))
 
         def eq(a, b):
             return close(float(a), float(b))
     if all(eq(A[i, j], M[i, j]) for i in range(4) for j in range(4)):
-        return True, "M(tau) agrees with the derivation (catmull_rom_matrix())."
+        return True, _("M(tau) agrees with the derivation (catmull_rom_matrix()).")
     if all(eq(A[j, i], M[i, j]) for i in range(4) for j in range(4)):
-        return False, ("this is M transposed: row k must hold the weights of c_k, and "
-                       "column j the weight of the j-th point p_{i-2}, p_{i-1}, p_i, p_{i+1}.")
+        return False, _("this is M transposed: row k must hold the weights of c_k, and "
+                        "column j the weight of the j-th point p_{i-2}, p_{i-1}, p_i, p_{i+1}.")
     cols = [p.name for p in cr.points]
     bad_rows = []
     notes = []
     for i in range(4):
         bad = [j for j in range(4) if not eq(A[i, j], M[i, j])]
         if bad:
-            bad_rows.append(f"row c{i} ({join_names([cols[j] for j in bad])})")
+            bad_rows.append(_("row c{i} ({columns})").format(
+                i=i, columns=join_names([cols[j] for j in bad])))
             for j in bad:
                 if tau is None and M[i, j].has(cr.tau) and not A[i, j].has(cr.tau):
-                    notes.append(f"entry (c{i}, {cols[j]}) should depend on tau")
+                    notes.append(_("entry (c{i}, {column}) should depend on tau").format(
+                        i=i, column=cols[j]))
     sums = [float(sp.expand(sum(A[i, j] for j in range(4))).subs(cr.tau, sp.Rational(1, 3)))
             for i in range(4)]
-    msg = f"these entries are off: {'; '.join(bad_rows)}. Row k holds the weights of c_k: " \
-          "write each c_k as a combination of the four points and read off the weights"
+    msg = _("these entries are off: {rows}. Row k holds the weights of c_k: write each c_k "
+            "as a combination of the four points and read off the weights").format(
+        rows="; ".join(bad_rows))
     if notes:
-        msg += f" ({'; '.join(notes)} — the printed slide lost some tau's, derive it yourself)"
+        msg += _(" ({notes} — the printed slide lost some tau's, derive it yourself)").format(
+            notes="; ".join(notes))
     if not close(sums[0], 1):
-        msg += ". Note: row c0 must add up to 1, because p(0) = p_{i-1}"
+        msg += _(". Note: row c0 must add up to 1, because p(0) = p_{i-1}")
     elif not close(sums[1:], 0):
-        msg += (". Note: rows c1..c3 must add up to 0 (moving all four points by the same "
-                "vector only moves c0)")
+        msg += _(". Note: rows c1..c3 must add up to 0 (moving all four points by the same "
+                 "vector only moves c0)")
     return False, msg + "."
 
 
@@ -248,31 +263,36 @@ def _basis_at(u, tau) -> np.ndarray:
     return np.array([float(b.subs(subs)) for b in cr.catmull_rom_basis_functions()])
 
 
-@checker("Catmull-Rom, task 4: basis functions at one parameter")
+@checker(N_("Catmull-Rom, task 4: basis functions at one parameter"))
 def catmull_rom_basis_values(answer, u=0.5, tau=0.5):
     """Check [b1, b2, b3, b4] at parameter ``u`` for tension ``tau`` (four numbers)."""
     with task_data("u, tau"):
         correct = _basis_at(u, tau)
         others = {o: _basis_at(u, o) for o in (0, 0.5, 1) if o != tau}
-    values = to_array(answer, (4,), "your [b1, b2, b3, b4]")
+    values = to_array(answer, (4,), _("your [b1, b2, b3, b4]"))
     if close(values, correct):
-        return True, f"b1..b4 at u = {u:g}, tau = {tau:g} agree with catmull_rom_basis_functions()."
+        return True, _("b1..b4 at u = {u}, tau = {tau} agree with "
+                       "catmull_rom_basis_functions().").format(u=f"{u:g}", tau=f"{tau:g}")
     if close(values[::-1], correct) and not close(correct[::-1], correct):
-        return False, "the right numbers in the wrong order: b1 is the weight of p_{i-2}, b4 of p_{i+1}."
+        return False, _("the right numbers in the wrong order: b1 is the weight of p_{i-2}, b4 "
+                        "of p_{i+1}.")
     for other, vals in others.items():
         if close(values, vals):
-            return False, f"these are the values for tau = {other:g}; this task has tau = {tau:g}."
+            return False, _("these are the values for tau = {other}; this task has tau = "
+                            "{tau}.").format(other=f"{other:g}", tau=f"{tau:g}")
     total = values.sum()
-    hint = (f"evaluate M(tau)^T [1, u, u^2, u^3]^T at u = {u:g} and tau = {tau:g} "
-            "(b_j is column j of M, read as a polynomial in u)")
+    hint = _("evaluate M(tau)^T [1, u, u^2, u^3]^T at u = {u} and tau = {tau} "
+             "(b_j is column j of M, read as a polynomial in u)").format(u=f"{u:g}", tau=f"{tau:g}")
     if abs(total - 1) > 1e-9:
-        return False, (f"your four weights add up to {total:.6g}, but they must add up to 1 "
-                       f"(a point of the curve is an affine combination of the points); {hint}.")
+        return False, _("your four weights add up to {total}, but they must add up to 1 "
+                        "(a point of the curve is an affine combination of the points); "
+                        "{hint}.").format(total=f"{total:.6g}", hint=hint)
     wrong = [f"b{j + 1}" for j in range(4) if not np.isclose(values[j], correct[j])]
-    return False, f"{join_names(wrong)} {'is' if len(wrong) == 1 else 'are'} off; {hint}."
+    return False, ngettext("{names} is off; {hint}.", "{names} are off; {hint}.",
+                           len(wrong)).format(names=join_names(wrong), hint=hint)
 
 
-@checker("Catmull-Rom, task 5: a point on the curve")
+@checker(N_("Catmull-Rom, task 5: a point on the curve"))
 def catmull_rom_point(answer, points=CR_POINTS, tau=0.5, t=1.5):
     """Check the curve point at global parameter ``t`` (default: the middle of the
     segment from p_1 to p_2) of ``CatmullRom(points, tau)``."""
@@ -282,16 +302,18 @@ def catmull_rom_point(answer, points=CR_POINTS, tau=0.5, t=1.5):
         P = np.asarray(points, dtype=float)
         curve = CatmullRom(P, tau=tau)
         correct = curve(t)
-    value = to_array(answer, (P.shape[1],), "your point")
+    value = to_array(answer, (P.shape[1],), _("your point"))
     if close(value, correct):
-        return True, f"p({t:g}) agrees with CatmullRom(points, tau={tau:g})({t:g})."
+        return True, _("p({t}) agrees with CatmullRom(points, tau={tau})({t}).").format(
+            t=f"{t:g}", tau=f"{tau:g}")
     j = int(min(np.floor(t), curve.n_segments - 1))
     if close(value, (P[j] + P[j + 1]) / 2):
-        return False, ("that is the midpoint of the chord between the two points; the curve "
-                       "bends: use the four points p_{i-2}..p_{i+1} of the segment and M(tau).")
+        return False, _("that is the midpoint of the chord between the two points; the curve "
+                        "bends: use the four points p_{i-2}..p_{i+1} of the segment and M(tau).")
     for other in range(curve.n_segments):
         if other != j and close(value, curve(other + t - j)):
-            return False, (f"that is the middle of another segment: the segment from p_{j} to "
-                           f"p_{j + 1} is the one with p_{{i-1}} = p_{j} and p_i = p_{j + 1}.")
-    return False, ("not the curve point: with p_{i-2}..p_{i+1} the four points around the "
-                   f"segment, compute sum_j b_j p_j with the b_j at u = {t - j:g}.")
+            return False, _("that is the middle of another segment: the segment from p_{j} to "
+                            "p_{next} is the one with p_{{i-1}} = p_{j} and p_i = "
+                            "p_{next}.").format(j=j, next=j + 1)
+    return False, _("not the curve point: with p_{{i-2}}..p_{{i+1}} the four points around the "
+                    "segment, compute sum_j b_j p_j with the b_j at u = {u}.").format(u=f"{t - j:g}")

@@ -20,6 +20,8 @@ from fractions import Fraction
 import numpy as np
 import sympy as sp
 
+from ..i18n import N_, ngettext
+from ..i18n import gettext as _
 from ._parse import NotAnAnswer, bound_sympy, parse_answer
 
 __all__ = ["NO_ANSWER", "AnswerError", "CheckResult", "Checked", "TIME_LIMIT", "checker", "task_data"]
@@ -31,10 +33,10 @@ MAX_ENTRIES = 400
 
 _MARKS = {"correct": "✔", "wrong": "✘", "unanswered": "…", "unreadable": "?"}
 _HEADINGS = {
-    "correct": "Correct",
-    "wrong": "Not yet",
-    "unanswered": "Not answered yet",
-    "unreadable": "Could not read your answer",
+    "correct": N_("Correct"),
+    "wrong": N_("Not yet"),
+    "unanswered": N_("Not answered yet"),
+    "unreadable": N_("Could not read your answer"),
 }
 _COLOURS = {"correct": "#1a7f37", "wrong": "#b35900", "unanswered": "#57606a",
             "unreadable": "#b35900"}
@@ -59,8 +61,8 @@ class CheckResult:
         return self.ok
 
     def _heading(self) -> str:
-        task = f" ({self.task})" if self.task else ""
-        return f"{_MARKS[self.status]} {_HEADINGS[self.status]}{task}"
+        task = f" ({_(self.task)})" if self.task else ""
+        return f"{_MARKS[self.status]} {_(_HEADINGS[self.status])}{task}"
 
     def __str__(self) -> str:
         return f"{self._heading()}: {self.message}"
@@ -175,10 +177,10 @@ def checker(task: str):
             if shell is not None:  # the notebook's `answer` now belongs to this task
                 shell.user_ns["answer"] = Checked(task, answer)
             if _contains_ellipsis(answer):
-                what = ("replace `...` in `answer = ...` with your answer, then run "
-                        "the cell again")
+                what = _("replace `...` in `answer = ...` with your answer, then run "
+                         "the cell again")
                 if answer is not ... and answer is not None:
-                    what = "some entries are still `...` (or None); fill them all in"
+                    what = _("some entries are still `...` (or None); fill them all in")
                 return CheckResult(False, what, task, "unanswered")
             try:
                 with _time_limit(TIME_LIMIT):
@@ -186,8 +188,8 @@ def checker(task: str):
             except _OutOfTime:
                 return CheckResult(
                     False,
-                    f"not an answer: checking it took longer than {TIME_LIMIT:g} s; write it "
-                    "as a short formula or plain numbers",
+                    _("not an answer: checking it took longer than {seconds} s; write it "
+                      "as a short formula or plain numbers").format(seconds=f"{TIME_LIMIT:g}"),
                     task,
                     "unreadable",
                 )
@@ -228,10 +230,11 @@ class Checked:
 
     def __repr__(self) -> str:
         if self.task is None:
-            return "<no answer yet>"
+            return _("<no answer yet>")
         text = repr(self.value)
         text = text if len(text) <= 200 else text[:200] + "..."
-        return f"<your answer to {self.task} (already checked): {text}>"
+        return _("<your answer to {task} (already checked): {text}>").format(task=_(self.task),
+                                                                             text=text)
 
 
 #: The notebook's ``answer`` before the first task (assigned by the setup cell).
@@ -257,32 +260,33 @@ def _notebook_answer(answer):
 
 def _stale(previous: str, shell) -> str:
     """Why a check got an answer that was already checked for another task."""
-    head = "no answer given for this task"
+    head = _("no answer given for this task")
     if previous is not None:
-        head += f" (`answer` still holds your answer to {previous})"
+        head = _("no answer given for this task (`answer` still holds your answer to "
+                 "{task})").format(task=_(previous))
     last = getattr(shell or _shell(), "last_execution_result", None)
     error = getattr(last, "error_in_exec", None) if last is not None else None
     if error is not None:
         text = str(error).strip()
         text = text if len(text) <= 200 else text[:200] + "..."
-        return (f"{head}: the cell run before this check raised {type(error).__name__}"
-                f"{': ' + text if text else ''}. Fix the error in your answer cell, run it "
-                "again, then this check.")
-    return (f"{head}: assign `answer = ...` in the answer cell above, run it, then run this "
-            "check.")
+        return _("{head}: the cell run before this check raised {error}{text}. Fix the error in "
+                 "your answer cell, run it again, then this check.").format(
+            head=head, error=type(error).__name__, text=": " + text if text else "")
+    return _("{head}: assign `answer = ...` in the answer cell above, run it, then run this "
+             "check.").format(head=head)
 
 
 def _unreadable(exc) -> str:
     if isinstance(exc, (AnswerError, NotAnAnswer)):
         return str(exc)
-    return (f"{type(exc).__name__}: {str(exc).rstrip('.')}. Check the form of your answer "
-            "(see the task text for the accepted forms).")
+    return _("{error}: {text}. Check the form of your answer (see the task text for the "
+             "accepted forms).").format(error=type(exc).__name__, text=str(exc).rstrip("."))
 
 
 # --- reading expressions -------------------------------------------------------
 
 def to_expr(answer, symbols: dict[str, sp.Symbol], aliases: dict[str, str] | None = None,
-            what: str = "your answer") -> sp.Expr:
+            what: str = N_("your answer")) -> sp.Expr:
     """``answer`` as a SymPy expression in the lecture's ``symbols``.
 
     ``symbols`` maps the names a student types (``"p_im1"``, ``"tau"``) to the
@@ -292,6 +296,7 @@ def to_expr(answer, symbols: dict[str, sp.Symbol], aliases: dict[str, str] | Non
     matched by name, whatever their assumptions, so ``sp.Symbol("tau")`` counts as the
     lecture's tau.
     """
+    what = _(what)  # the caller's N_() or already translated text
     aliases = dict(aliases or {})
     by_name = dict(symbols)
     for written, name in aliases.items():
@@ -300,42 +305,46 @@ def to_expr(answer, symbols: dict[str, sp.Symbol], aliases: dict[str, str] | Non
         by_name.setdefault(sym.name, sym)
     if isinstance(answer, str):
         if not answer.strip():
-            raise AnswerError(f"{what} is an empty string")
+            raise AnswerError(_("{what} is an empty string").format(what=what))
         try:
             expr = parse_answer(answer, symbols, aliases)
         except NotAnAnswer as exc:
             name = getattr(exc, "name", None)
             if name is not None:
                 raise AnswerError(
-                    f"{what} uses {name}, which is not one of the names of this task: "
-                    f"{', '.join(symbols)}") from None
+                    _("{what} uses {name}, which is not one of the names of this task: "
+                      "{names}").format(what=what, name=name, names=", ".join(symbols))) from None
             raise AnswerError(
-                f"{what} could not be parsed as a formula ({exc}). Write it with the names "
-                f"{', '.join(symbols)}, e.g. \"3*(p_i - p_im1)\".") from None
+                _("{what} could not be parsed as a formula ({error}). Write it with the names "
+                  "{names}, e.g. \"3*(p_i - p_im1)\".").format(what=what, error=exc,
+                                                                names=", ".join(symbols))) from None
         if isinstance(expr, list):
-            raise AnswerError(f"{what} should be one formula, not a list")
+            raise AnswerError(_("{what} should be one formula, not a list").format(what=what))
     elif isinstance(answer, (bool, np.bool_)):
-        raise AnswerError(f"{what} is a truth value ({answer}); a formula or number is needed")
+        raise AnswerError(_("{what} is a truth value ({value}); a formula or number is "
+                            "needed").format(what=what, value=answer))
     elif isinstance(answer, (numbers.Number, Fraction, np.number)):
         expr = _exact(answer, what)
     elif isinstance(answer, sp.Basic):
         if isinstance(answer, sp.Eq):
-            raise AnswerError(f"{what} is an equation; give only the right-hand side")
+            raise AnswerError(_("{what} is an equation; give only the right-hand "
+                                "side").format(what=what))
         expr = bound_sympy(answer)
     else:
         raise AnswerError(
-            f"{what} should be a formula (a SymPy expression or a string), got a "
-            f"{type(answer).__name__}"
+            _("{what} should be a formula (a SymPy expression or a string), got a "
+              "{type}").format(what=what, type=type(answer).__name__)
         )
     if not isinstance(expr, sp.Expr):
-        raise AnswerError(f"{what} is not a formula (it is a {type(expr).__name__})")
+        raise AnswerError(_("{what} is not a formula (it is a {type})").format(
+            what=what, type=type(expr).__name__))
     mapping = {s: by_name[s.name] for s in expr.free_symbols if s.name in by_name}
     expr = expr.xreplace(mapping)
     unknown = sorted(s.name for s in expr.free_symbols if s not in symbols.values())
     if unknown:
         raise AnswerError(
-            f"{what} uses {', '.join(unknown)}, which is not one of the names of this "
-            f"task: {', '.join(symbols)}"
+            _("{what} uses {name}, which is not one of the names of this task: "
+              "{names}").format(what=what, name=", ".join(unknown), names=", ".join(symbols))
         )
     return expr
 
@@ -343,20 +352,23 @@ def to_expr(answer, symbols: dict[str, sp.Symbol], aliases: dict[str, str] | Non
 def _exact(value, what):
     """A Python/numpy number as an exact SymPy number (floats via their shortest repr)."""
     if isinstance(value, (bool, np.bool_)):
-        raise AnswerError(f"{what}: {value} is a truth value, not a number")
+        raise AnswerError(_("{what}: {value} is a truth value, not a number").format(
+            what=what, value=value))
     if isinstance(value, Fraction):
         return sp.Rational(value.numerator, value.denominator)
     if isinstance(value, (numbers.Integral, np.integer)):
         value = int(value)
         if value.bit_length() > 2048:
-            raise AnswerError(f"not an answer: {what} is a number too large to be an answer")
+            raise AnswerError(_("not an answer: {what} is a number too large to be an "
+                                "answer").format(what=what))
         return sp.Integer(value)
     if isinstance(value, (numbers.Real, np.floating)):
         value = float(value)
         if not np.isfinite(value):
-            raise AnswerError(f"{what} contains NaN or infinite values")
+            raise AnswerError(_("{what} contains NaN or infinite values").format(what=what))
         return sp.Rational(repr(value))
-    raise AnswerError(f"{what} must be a real number, got a {type(value).__name__}")
+    raise AnswerError(_("{what} must be a real number, got a {type}").format(
+        what=what, type=type(value).__name__))
 
 
 def same(a: sp.Expr, b: sp.Expr) -> bool:
@@ -386,29 +398,32 @@ def _number(value, what: str) -> float:
         try:
             value = parse_answer(value, {})
         except NotAnAnswer as exc:
-            raise AnswerError(f"{what}: {value[:60]!r} is not a number ({exc})") from None
+            raise AnswerError(_("{what}: {value} is not a number ({error})").format(
+                what=what, value=repr(value[:60]), error=exc)) from None
         if isinstance(value, list):
-            raise AnswerError(f"{what}: a list where a number is needed")
+            raise AnswerError(_("{what}: a list where a number is needed").format(what=what))
     if isinstance(value, (bool, np.bool_)):
-        raise AnswerError(f"{what}: {value} is a truth value, not a number")
+        raise AnswerError(_("{what}: {value} is a truth value, not a number").format(
+            what=what, value=value))
     if isinstance(value, sp.Basic):
         bound_sympy(value)
         if value.free_symbols:
-            raise AnswerError(f"{what} must be a number; it contains "
-                              f"{', '.join(sorted(map(str, value.free_symbols)))}")
+            raise AnswerError(_("{what} must be a number; it contains {names}").format(
+                what=what, names=", ".join(sorted(map(str, value.free_symbols)))))
         try:
             value = complex(sp.N(value))
         except (TypeError, ValueError, OverflowError):
-            raise AnswerError(f"{what} is not a finite number") from None
+            raise AnswerError(_("{what} is not a finite number").format(what=what)) from None
         if abs(value.imag) > 1e-12:
-            raise AnswerError(f"{what} must be real")
+            raise AnswerError(_("{what} must be real").format(what=what))
         return value.real
     if isinstance(value, (numbers.Real, Fraction, np.number)):
         try:
             return float(value)
         except OverflowError:
-            raise AnswerError(f"{what} is too large") from None
-    raise AnswerError(f"{what} must be a number, got a {type(value).__name__}")
+            raise AnswerError(_("{what} is too large").format(what=what)) from None
+    raise AnswerError(_("{what} must be a number, got a {type}").format(
+        what=what, type=type(value).__name__))
 
 
 def _size(answer, depth=0) -> int:
@@ -417,7 +432,7 @@ def _size(answer, depth=0) -> int:
         return answer.size
     if isinstance(answer, (list, tuple, sp.Tuple)):
         if depth > 3:
-            raise AnswerError("the answer is nested too deeply to be a list of numbers")
+            raise AnswerError(_("the answer is nested too deeply to be a list of numbers"))
         total = 0
         for v in answer:
             total += _size(v, depth + 1)
@@ -429,17 +444,21 @@ def _size(answer, depth=0) -> int:
     return 1
 
 
-def to_array(answer, shape: tuple[int, ...] | None = None, what: str = "your answer") -> np.ndarray:
+def to_array(answer, shape: tuple[int, ...] | None = None,
+             what: str = N_("your answer")) -> np.ndarray:
     """``answer`` (numbers, Fractions, strings like "1/3" or "−1", SymPy numbers, nested
     lists, arrays, SymPy matrices) as a float array, optionally of exactly ``shape``.
     Strings are read by the whitelisted grammar of :mod:`._parse`, never evaluated."""
+    what = _(what)  # the caller's N_() or already translated text
     if isinstance(answer, str):
         try:
             answer = parse_answer(answer, {})
         except NotAnAnswer as exc:
-            raise AnswerError(f"{what} could not be read as numbers: {exc}") from None
+            raise AnswerError(_("{what} could not be read as numbers: {error}").format(
+                what=what, error=exc)) from None
     if _size(answer) > MAX_ENTRIES:
-        raise AnswerError(f"not an answer: {what} has more than {MAX_ENTRIES} numbers")
+        raise AnswerError(_("not an answer: {what} has more than {n} numbers").format(
+            what=what, n=MAX_ENTRIES))
     if isinstance(answer, sp.MatrixBase):
         answer = answer.tolist()
     if isinstance(answer, (sp.Tuple, tuple)):
@@ -447,26 +466,30 @@ def to_array(answer, shape: tuple[int, ...] | None = None, what: str = "your ans
     try:
         raw = np.array(answer, dtype=object)
     except Exception:
-        raise AnswerError(f"{what} has rows of different lengths") from None
+        raise AnswerError(_("{what} has rows of different lengths").format(what=what)) from None
     if raw.dtype == object and any(isinstance(v, (list, tuple)) for v in raw.ravel()):
-        raise AnswerError(f"{what} has rows of different lengths")
+        raise AnswerError(_("{what} has rows of different lengths").format(what=what))
     values = np.array([_number(v, what) for v in raw.ravel()], dtype=float).reshape(raw.shape)
     if shape is not None and values.shape != tuple(shape):
         raise AnswerError(
-            f"{what} should have shape {tuple(shape)} "
-            f"({_describe_shape(shape)}), got shape {values.shape}"
+            _("{what} should have shape {shape} ({described}), got shape {got}").format(
+                what=what, shape=tuple(shape), described=_describe_shape(shape), got=values.shape)
         )
     if not np.all(np.isfinite(values)):
-        raise AnswerError(f"{what} contains NaN or infinite values")
+        raise AnswerError(_("{what} contains NaN or infinite values").format(what=what))
     return values
 
 
 def _describe_shape(shape) -> str:
     if len(shape) == 0:
-        return "a single number"
+        return _("a single number")
     if len(shape) == 1:
-        return f"a list of {shape[0]} numbers"
-    return f"{shape[0]} rows of {shape[1]} numbers" if len(shape) == 2 else "an array"
+        return ngettext("a list of {n} number", "a list of {n} numbers", shape[0]).format(n=shape[0])
+    if len(shape) == 2:
+        # TRANSLATORS: the shape of a table, e.g. "3 rows of 4 numbers"
+        return ngettext("{rows} row of {cols} numbers", "{rows} rows of {cols} numbers",
+                        shape[0]).format(rows=shape[0], cols=shape[1])
+    return _("an array")
 
 
 def close(a, b, rtol: float = 1e-6, atol: float = 1e-9) -> bool:
@@ -478,4 +501,5 @@ def join_names(names: list[str]) -> str:
     names = list(names)
     if len(names) <= 1:
         return "".join(names)
-    return ", ".join(names[:-1]) + " and " + names[-1]
+    # TRANSLATORS: the end of a list of names: "a, b and c"
+    return _("{names} and {last}").format(names=", ".join(names[:-1]), last=names[-1])

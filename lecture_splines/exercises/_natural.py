@@ -14,6 +14,8 @@ import numpy as np
 import sympy as sp
 
 from ..symbolic import natural as nat
+from ..i18n import N_, ngettext
+from ..i18n import gettext as _
 from ._core import AnswerError, checker, close, join_names, same, task_data, to_array, to_expr
 
 __all__ = [
@@ -35,43 +37,44 @@ NAMES = {"h_im1": nat.h_im1, "h_i": nat.h_i, "y_im1": nat.y_im1, "y_i": nat.y_i,
 ALIASES = {"h_{i-1}": "h_im1", "y_{i-1}": "y_im1", "y_{i+1}": "y_ip1",
            "c_{i-1}": "c_im1", "c_{i+1}": "c_ip1"}
 UNKNOWNS = (nat.c_im1, nat.c_i, nat.c_ip1)
-PART_NAMES = ("the coefficient of c_{i-1}", "the coefficient of c_i",
-              "the coefficient of c_{i+1}", "the right-hand side")
+PART_NAMES = (N_("the coefficient of c_{i-1}"), N_("the coefficient of c_i"),
+              N_("the coefficient of c_{i+1}"), N_("the right-hand side"))
 
 
 # --- task 1 --------------------------------------------------------------------
 
-@checker("natural spline, task 1: unknowns and conditions")
+@checker(N_("natural spline, task 1: unknowns and conditions"))
 def natural_condition_count(answer, n=5):
     """Check (number of unknowns, number of conditions from properties 1-3) for n pieces."""
     with task_data("n"):
         count = nat.condition_count(n)
-    values = to_array(answer, (2,), "your (unknowns, conditions)")
+    values = to_array(answer, (2,), _("your (unknowns, conditions)"))
     if not np.all(values == np.round(values)):
-        return False, "both counts are whole numbers."
+        return False, _("both counts are whole numbers.")
     unknowns, conditions = (int(v) for v in values)
     want_u, want_c = count["unknowns"], count["from properties 1-3"]
     msgs = []
     if unknowns != want_u:
         if unknowns == 4 * (n + 1):
-            msgs.append(f"{n} pieces have {n + 1} nodes but only {n} cubics: count the "
-                        "coefficients per piece, not per node")
+            msgs.append(_("{n} pieces have {nodes} nodes but only {n} cubics: count the "
+                          "coefficients per piece, not per node").format(n=n, nodes=n + 1))
         else:
-            msgs.append("the number of unknowns is off: every piece S_i is a cubic with "
-                        "its own coefficients a_i, b_i, c_i, d_i")
+            msgs.append(_("the number of unknowns is off: every piece S_i is a cubic with "
+                          "its own coefficients a_i, b_i, c_i, d_i"))
     if conditions != want_c:
         if conditions == want_c + count["natural"]:
-            msgs.append("you counted the two natural conditions S''(a) = S''(b) = 0 too; "
-                        "they are property 4, not 1-3")
+            msgs.append(_("you counted the two natural conditions S''(a) = S''(b) = 0 too; "
+                          "they are property 4, not 1-3"))
         else:
-            msgs.append("the number of conditions from properties 1-3 is off: count the "
-                        "interpolation conditions at both ends of every piece, then C1 and "
-                        "C2 at the interior nodes only")
+            msgs.append(_("the number of conditions from properties 1-3 is off: count the "
+                          "interpolation conditions at both ends of every piece, then C1 and "
+                          "C2 at the interior nodes only"))
     if msgs:
         return False, "; ".join(msgs) + "."
-    return True, (f"{want_u} unknowns and {want_c} conditions: {count['natural']} are "
-                  "missing, and the natural conditions S''(a) = S''(b) = 0 supply them "
-                  "(symbolic.natural.condition_count).")
+    return True, (_("{unknowns} unknowns and {conditions} conditions: {missing} are "
+                    "missing, and the natural conditions S''(a) = S''(b) = 0 supply them "
+                    "(symbolic.natural.condition_count).").format(
+        unknowns=want_u, conditions=want_c, missing=count["natural"]))
 
 
 # --- task 2 --------------------------------------------------------------------
@@ -80,28 +83,29 @@ def _row_parts(answer) -> list[sp.Expr]:
     """[lower, diag, upper, rhs] from a list of four, an equation, or lhs - rhs."""
     if isinstance(answer, (list, tuple, np.ndarray)):
         if len(answer) != 4:
-            raise AnswerError("give the row as four entries [coefficient of c_{i-1}, of c_i, "
-                              "of c_{i+1}, right-hand side], or as an equation")
-        parts = [to_expr(a, NAMES, ALIASES, f"entry {k} of your row") for k, a in enumerate(answer)]
+            raise AnswerError(_("give the row as four entries [coefficient of c_{i-1}, of c_i, "
+                                "of c_{i+1}, right-hand side], or as an equation"))
+        parts = [to_expr(a, NAMES, ALIASES, _("entry {k} of your row").format(k=k))
+                 for k, a in enumerate(answer)]
         if any(p.has(*UNKNOWNS) for p in parts):
-            raise AnswerError("the four entries are coefficients: they must not contain "
-                              "c_im1, c_i or c_ip1")
+            raise AnswerError(_("the four entries are coefficients: they must not contain "
+                                "c_im1, c_i or c_ip1"))
         return parts
     if isinstance(answer, str) and answer.count("=") == 1 and "==" not in answer:
         lhs, rhs = answer.split("=")
-        expr = to_expr(lhs, NAMES, ALIASES, "the left side") - to_expr(rhs, NAMES, ALIASES,
-                                                                         "the right side")
+        expr = to_expr(lhs, NAMES, ALIASES, _("the left side")) - to_expr(rhs, NAMES, ALIASES,
+                                                                            _("the right side"))
     elif isinstance(answer, sp.Eq):
         expr = to_expr(answer.lhs, NAMES, ALIASES) - to_expr(answer.rhs, NAMES, ALIASES)
     else:
-        expr = to_expr(answer, NAMES, ALIASES, "your row (read as left side - right side = 0)")
+        expr = to_expr(answer, NAMES, ALIASES, _("your row (read as left side - right side = 0)"))
     expr = sp.expand(expr)
     try:
         poly = sp.Poly(expr, *UNKNOWNS)
     except sp.PolynomialError:
-        raise AnswerError("your row must be linear in c_im1, c_i, c_ip1") from None
+        raise AnswerError(_("your row must be linear in c_im1, c_i, c_ip1")) from None
     if poly.total_degree() > 1:
-        raise AnswerError("your row must be linear in c_im1, c_i, c_ip1 (no products)")
+        raise AnswerError(_("your row must be linear in c_im1, c_i, c_ip1 (no products)"))
     return [poly.coeff_monomial(c) for c in UNKNOWNS] + [-poly.coeff_monomial(1)]
 
 
@@ -128,7 +132,7 @@ def _swap_h(expr):
     return expr.xreplace({nat.h_im1: nat.h_i, nat.h_i: nat.h_im1})
 
 
-@checker("natural spline, task 2: row i of the tridiagonal system")
+@checker(N_("natural spline, task 2: row i of the tridiagonal system"))
 def natural_tridiagonal_row(answer):
     """Check row i of the system for c_{i-1}, c_i, c_{i+1}: a list [lower, diag, upper,
     rhs] or an equation in h_im1, h_i, y_im1, y_i, y_ip1, c_im1, c_i, c_ip1. Any nonzero
@@ -137,24 +141,27 @@ def natural_tridiagonal_row(answer):
         correct = _correct_row()
     parts = _row_parts(answer)
     if all(p == 0 for p in parts[:3]):
-        return False, "your row has no unknowns in it: it needs c_{i-1}, c_i and c_{i+1}."
+        return False, _("your row has no unknowns in it: it needs c_{i-1}, c_i and c_{i+1}.")
     # The common factor, read off the first coefficient the student got nonzero.
     ratios = [sp.simplify(p / q) for p, q in zip(parts, correct)]
     k = next((r for r in ratios if r != 0), None)
     if k is not None and all(same(p, k * q) for p, q in zip(parts, correct)):
         if k.has(nat.y_im1, nat.y_i, nat.y_ip1):
-            return False, "your row is the right one times a factor containing y's; scale by numbers or h's only."
+            return False, _("your row is the right one times a factor containing y's; scale by "
+                            "numbers or h's only.")
         if not _certainly_nonzero(k):
-            return False, ("your row is the right one times a factor that can be zero for "
-                           "some steps h_{i-1}, h_i > 0, and a row multiplied by zero says "
-                           "nothing: scale only by a nonzero number or a product of h's.")
-        return True, ("row i agrees with the derivation (symbolic.natural.tridiagonal_row)"
-                      + ("" if k == 1 else ", up to a nonzero factor") + ".")
+            return False, _("your row is the right one times a factor that can be zero for "
+                            "some steps h_{i-1}, h_i > 0, and a row multiplied by zero says "
+                            "nothing: scale only by a nonzero number or a product of h's.")
+        if k == 1:
+            return True, _("row i agrees with the derivation (symbolic.natural.tridiagonal_row).")
+        return True, _("row i agrees with the derivation (symbolic.natural.tridiagonal_row), "
+                       "up to a nonzero factor.")
     lhs_swapped = [_swap_h(q) for q in correct[:3]]
     k_diag = sp.simplify(parts[1] / correct[1])  # the diagonal is symmetric in the h's
     if k_diag != 0 and all(same(p, k_diag * q) for p, q in zip(parts[:3], lhs_swapped)):
-        return False, ("you swapped h_{i-1} and h_i on the left side: c_{i-1} belongs to the "
-                       "interval [x_{i-1}, x_i], whose length is h_{i-1}.")
+        return False, _("you swapped h_{i-1} and h_i on the left side: c_{i-1} belongs to the "
+                        "interval [x_{i-1}, x_i], whose length is h_{i-1}.")
     # Which parts share the most common ratio: those are right, the others off.
     groups: list[tuple[sp.Expr, list[int]]] = []
     for j, r in enumerate(ratios):
@@ -167,21 +174,23 @@ def natural_tridiagonal_row(answer):
     best_ratio, best = max(groups, key=lambda g: (len(g[1]) if g[0] != 0 else 0, -g[1][0]))
     off = [j for j in range(4) if j not in best]
     if off == [3] and same(parts[3], -best_ratio * correct[3]):
-        return False, ("the left side is right but the right-hand side has the wrong sign: "
-                       "check the order in S'_{i-1}(x_i) = S'_i(x_i) when you move the y's over.")
+        return False, _("the left side is right but the right-hand side has the wrong sign: "
+                        "check the order in S'_{i-1}(x_i) = S'_i(x_i) when you move the y's over.")
     if off == [3] and sp.simplify(parts[3] / (best_ratio * correct[3])).is_number:
-        return False, ("the left side is right, but the right-hand side is off by a constant "
-                       "factor: recheck b_i from S_i(x_{i+1}) = y_{i+1}.")
+        return False, _("the left side is right, but the right-hand side is off by a constant "
+                        "factor: recheck b_i from S_i(x_{i+1}) = y_{i+1}.")
     if len(best) < 2:
-        return False, ("none of the entries fits the derived row: start from "
-                       "S'_{i-1}(x_i) = S'_i(x_i) and write b and d of both pieces with c's "
-                       "(d_i from S_i''(x_{i+1}) = 2 c_{i+1}, b_i from S_i(x_{i+1}) = y_{i+1}).")
-    right = join_names([PART_NAMES[j] for j in best])
-    wrong = join_names([PART_NAMES[j] for j in off])
-    return False, (f"{right} fit{'s' if len(best) == 1 else ''} (up to a common factor), but "
-                   f"{wrong} {'is' if len(off) == 1 else 'are'} off. Hint: the row is the C1 "
-                   "condition S'_{i-1}(x_i) = S'_i(x_i) with b and d of both pieces written "
-                   "with c's.")
+        return False, _("none of the entries fits the derived row: start from "
+                        "S'_{i-1}(x_i) = S'_i(x_i) and write b and d of both pieces with c's "
+                        "(d_i from S_i''(x_{i+1}) = 2 c_{i+1}, b_i from S_i(x_{i+1}) = y_{i+1}).")
+    right = join_names([_(PART_NAMES[j]) for j in best])
+    wrong = join_names([_(PART_NAMES[j]) for j in off])
+    fits = ngettext("{names} fits (up to a common factor)", "{names} fit (up to a common factor)",
+                    len(best)).format(names=right)
+    are_off = ngettext("{names} is off", "{names} are off", len(off)).format(names=wrong)
+    return False, _("{fits}, but {off}. Hint: the row is the C1 condition "
+                    "S'_{{i-1}}(x_i) = S'_i(x_i) with b and d of both pieces written "
+                    "with c's.").format(fits=fits, off=are_off)
 
 
 # --- tasks 3-5: numbers for the task's data -------------------------------------
@@ -216,7 +225,7 @@ def _key(xs, ys):
     return tuple(float(v) for v in xs), tuple(float(v) for v in ys)
 
 
-@checker("natural spline, task 3: the c_i")
+@checker(N_("natural spline, task 3: the c_i"))
 def natural_c_values(answer, x=NATURAL_X, y=NATURAL_Y):
     """Check c_0..c_n (or the inner c_1..c_{n-1}) of the natural spline through (x, y)."""
     with task_data("x, y"):
@@ -224,65 +233,73 @@ def natural_c_values(answer, x=NATURAL_X, y=NATURAL_Y):
         n = len(xs) - 1
         correct = np.array([float(v) for v in _solution(xs, ys).coefficients[:, 2]] + [0.0])
         swapped = _c_from_rows(xs, ys, swap=True)
-    values = to_array(answer, None, "your c values").ravel()
+    values = to_array(answer, None, _("your c values")).ravel()
     if values.size == n - 1:
         values = np.concatenate([[0.0], values, [0.0]])
     elif values.size != n + 1:
-        raise AnswerError(f"give c_0..c_{n} ({n + 1} numbers) or the inner c_1..c_{n - 1} "
-                          f"({n - 1} numbers); got {values.size}")
+        raise AnswerError(_("give c_0..c_{n} ({all} numbers) or the inner c_1..c_{inner} "
+                            "({inner} numbers); got {got}").format(n=n, all=n + 1, inner=n - 1,
+                                                                   got=values.size))
     if close(values, correct):
-        return True, "the c_i agree with solve_natural_spline (all 4n conditions solved exactly)."
+        return True, _("the c_i agree with solve_natural_spline (all 4n conditions solved "
+                       "exactly).")
     if abs(values[0]) > 1e-12 or abs(values[-1]) > 1e-12:
-        return False, ("a natural spline has S''(a) = S''(b) = 0, so c_0 and c_n must be 0 "
-                       "(solve the small system for the inner c's only).")
+        return False, _("a natural spline has S''(a) = S''(b) = 0, so c_0 and c_n must be 0 "
+                        "(solve the small system for the inner c's only).")
     if close(values, 2 * correct):
-        return False, ("these are the second derivatives S''(x_i); with S_i(x) = a_i + b_i (x - x_i) "
-                       "+ c_i (x - x_i)^2 + ... the c_i are half of them.")
+        return False, _("these are the second derivatives S''(x_i); with S_i(x) = a_i + b_i "
+                        "(x - x_i) + c_i (x - x_i)^2 + ... the c_i are half of them.")
     if close(values, -correct):
-        return False, "the signs are flipped: check the sign of the right-hand side of your rows."
+        return False, _("the signs are flipped: check the sign of the right-hand side of your "
+                        "rows.")
     if close(values, swapped):
-        return False, ("you swapped h_{i-1} and h_i in the rows: here the steps differ "
-                       f"(h = {_steps(xs)}), so it matters which interval each c belongs to.")
-    return False, (f"not the right c's: write row i for i = 1..{n - 1} with h = {_steps(xs)} "
-                   f"and c_0 = c_{n} = 0, then solve the {n - 1} x {n - 1} system.")
+        return False, _("you swapped h_{{i-1}} and h_i in the rows: here the steps differ "
+                        "(h = {steps}), so it matters which interval each c belongs to.").format(
+            steps=_steps(xs))
+    return False, _("not the right c's: write row i for i = 1..{inner} with h = {steps} "
+                    "and c_0 = c_{n} = 0, then solve the {inner} x {inner} system.").format(
+        inner=n - 1, steps=_steps(xs), n=n)
 
 
 def _steps(xs) -> str:
     return ", ".join(f"{h:g}" for h in np.diff(xs))
 
 
-@checker("natural spline, task 4: the coefficient table")
+@checker(N_("natural spline, task 4: the coefficient table"))
 def natural_coefficients(answer, x=NATURAL_X, y=NATURAL_Y):
     """Check the table of (a_i, b_i, c_i, d_i), one row per piece."""
     with task_data("x, y"):
         xs, ys = _key(x, y)
         n = len(xs) - 1
         correct = np.array(_solution(xs, ys).coefficients.tolist(), dtype=float)
-    values = to_array(answer, None, "your table")
+    values = to_array(answer, None, _("your table"))
     if values.shape == (4, n) and n != 4:
-        return False, "one row per piece, please: your table has one row per coefficient (transpose it)."
+        return False, _("one row per piece, please: your table has one row per coefficient "
+                        "(transpose it).")
     if values.shape != (n, 4):
-        raise AnswerError(f"the table should have {n} rows (pieces) of 4 numbers "
-                          f"(a_i, b_i, c_i, d_i); got shape {values.shape}")
+        raise AnswerError(_("the table should have {n} rows (pieces) of 4 numbers "
+                            "(a_i, b_i, c_i, d_i); got shape {got}").format(n=n, got=values.shape))
     if close(values, correct):
-        return True, "the table agrees with solve_natural_spline."
+        return True, _("the table agrees with solve_natural_spline.")
     if close(values[:, ::-1], correct):
-        return False, ("right numbers, reversed columns (that is scipy's order, highest power "
-                       "first); the table is a_i, b_i, c_i, d_i in ascending powers of (x - x_i).")
+        return False, _("right numbers, reversed columns (that is scipy's order, highest power "
+                        "first); the table is a_i, b_i, c_i, d_i in ascending powers of "
+                        "(x - x_i).")
     cols = "abcd"
     hints = {
-        "a": "a_i from S_i(x_i) = y_i",
-        "b": "b_i from S_i(x_{i+1}) = y_{i+1}",
-        "c": "the c_i are those of task 3",
-        "d": "d_i from S_i''(x_{i+1}) = 2 c_{i+1}",
+        "a": _("a_i from S_i(x_i) = y_i"),
+        "b": _("b_i from S_i(x_{i+1}) = y_{i+1}"),
+        "c": _("the c_i are those of task 3"),
+        "d": _("d_i from S_i''(x_{i+1}) = 2 c_{i+1}"),
     }
     bad = [k for k in range(4) if not close(values[:, k], correct[:, k])]
-    return False, (f"column{'s' if len(bad) > 1 else ''} {join_names([cols[k] for k in bad])} "
-                   f"{'is' if len(bad) == 1 else 'are'} off: "
-                   + "; ".join(hints[cols[k]] for k in bad) + " (with h_i = x_{i+1} - x_i).")
+    return False, ngettext("column {names} is off: {hints} (with h_i = x_{{i+1}} - x_i).",
+                           "columns {names} are off: {hints} (with h_i = x_{{i+1}} - x_i).",
+                           len(bad)).format(names=join_names([cols[k] for k in bad]),
+                                            hints="; ".join(hints[cols[k]] for k in bad))
 
 
-@checker("natural spline, task 5: S beyond the last node")
+@checker(N_("natural spline, task 5: S beyond the last node"))
 def natural_extrapolation(answer, x=NATURAL_X, y=NATURAL_Y, at=5):
     """Check S(at) for ``at`` beyond b = x_n (property 4: the tangent line)."""
     with task_data("x, y, at"):
@@ -294,14 +311,14 @@ def natural_extrapolation(answer, x=NATURAL_X, y=NATURAL_Y, at=5):
         if not at_ > b:
             raise ValueError(f"at must lie beyond the last node {xs[-1]:g}, got {at!r}")
         tangent = last.subs(nat.x, b) + sp.diff(last, nat.x).subs(nat.x, b) * (at_ - b)
-    value = float(to_array(answer, (), "your S value"))
+    value = float(to_array(answer, (), _("your S value")))
     if close(value, float(tangent)):
-        return True, "S beyond b is the tangent at b (symbolic.natural.tangent_continuation)."
+        return True, _("S beyond b is the tangent at b (symbolic.natural.tangent_continuation).")
     if close(value, float(last.subs(nat.x, at_))):
-        return False, ("that continues the last cubic; property 4 says that beyond b the "
-                       "spline is the tangent line at x = b.")
+        return False, _("that continues the last cubic; property 4 says that beyond b the "
+                        "spline is the tangent line at x = b.")
     if close(value, float(last.subs(nat.x, b))):
-        return False, ("that is S(b): beyond b the spline is not constant but follows the "
-                       "tangent at b, with slope S'(b).")
-    return False, ("beyond b the spline is the tangent line at b: S(b) + S'(b) (x - b); "
-                   "compute S'(b) from the last piece's coefficients.")
+        return False, _("that is S(b): beyond b the spline is not constant but follows the "
+                        "tangent at b, with slope S'(b).")
+    return False, _("beyond b the spline is the tangent line at b: S(b) + S'(b) (x - b); "
+                    "compute S'(b) from the last piece's coefficients.")

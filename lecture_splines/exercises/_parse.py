@@ -42,6 +42,8 @@ import tokenize
 
 import sympy as sp
 
+from ..i18n import gettext as _
+
 __all__ = ["FUNCTIONS", "MAX_BITS", "MAX_CHARS", "MAX_NODES", "MAX_POWER", "NotAnAnswer",
            "bound_sympy", "parse_answer"]
 
@@ -71,7 +73,7 @@ class NotAnAnswer(ValueError):
 
 
 def _fail(why: str):
-    raise NotAnAnswer(f"not an answer: {why}")
+    raise NotAnAnswer(_("not an answer: {why}").format(why=why))
 
 
 # --- text -> tokens -------------------------------------------------------------
@@ -111,13 +113,13 @@ def _with_products(text: str, functions) -> str:
                   if t.type not in (tokenize.NEWLINE, tokenize.NL, tokenize.ENDMARKER,
                                     tokenize.INDENT, tokenize.DEDENT, tokenize.COMMENT)]
     except (tokenize.TokenError, SyntaxError, IndentationError):
-        _fail("the brackets or the characters do not make a formula")
+        _fail(_("the brackets or the characters do not make a formula"))
     out = []
     for prev, tok in zip([None] + tokens[:-1], tokens):
         if tok.type == tokenize.ERRORTOKEN and not tok.string.isspace():
-            _fail(f"the character {tok.string!r} cannot be read")
+            _fail(_("the character {char} cannot be read").format(char=repr(tok.string)))
         if tok.type == tokenize.STRING:
-            _fail("an answer contains no quoted text")
+            _fail(_("an answer contains no quoted text"))
         if prev is not None and _juxtaposed(prev, tok, functions):
             out.append("*")
         out.append(tok.string)
@@ -132,9 +134,9 @@ _BINOPS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**
 def _check_number(value):
     if isinstance(value, sp.Rational):
         if max(abs(value.p).bit_length(), abs(value.q).bit_length()) > MAX_BITS:
-            _fail(f"a number with more than {MAX_BITS} bits is too large to be an answer")
+            _fail(_("a number with more than {bits} bits is too large to be an answer").format(bits=MAX_BITS))
     elif isinstance(value, sp.Float) and not value.is_finite:
-        _fail("the number is infinite")
+        _fail(_("the number is infinite"))
     return value
 
 
@@ -147,20 +149,20 @@ class _Builder:
     def build(self, node, depth=0):
         self.nodes += 1
         if self.nodes > MAX_NODES:
-            _fail(f"the answer has more than {MAX_NODES} parts")
+            _fail(_("the answer has more than {n} parts").format(n=MAX_NODES))
         if depth > MAX_DEPTH:
-            _fail(f"the answer is nested more than {MAX_DEPTH} levels deep")
+            _fail(_("the answer is nested more than {n} levels deep").format(n=MAX_DEPTH))
         d = depth + 1
         if isinstance(node, ast.Expression):
             return self.build(node.body, d)
         if isinstance(node, ast.Constant):
             v = node.value
             if isinstance(v, bool) or not isinstance(v, (int, float)):
-                _fail(f"{v!r} is not a number")
+                _fail(_("{value} is not a number").format(value=repr(v)))
             if isinstance(v, int):
                 return _check_number(sp.Integer(v))
             if v != v or v in (float("inf"), float("-inf")):
-                _fail("the number is too large (infinite)")
+                _fail(_("the number is too large (infinite)"))
             return _check_number(sp.Rational(repr(v)))  # 0.1 -> 1/10 exactly
         if isinstance(node, ast.Name):
             if node.id in self.names:
@@ -168,8 +170,8 @@ class _Builder:
             if node.id in CONSTANTS:
                 return CONSTANTS[node.id]
             if node.id in self.functions:
-                _fail(f"`{node.id}` is a function: call it, e.g. {node.id}(2)")
-            allowed = ", ".join(sorted(self.names)) or "none: numbers only"
+                _fail(_("`{name}` is a function: call it, e.g. {name}(2)").format(name=node.id))
+            allowed = ", ".join(sorted(self.names)) or _("none: numbers only")
             raise _UnknownName(node.id, allowed)
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
             arg = self._scalar(self.build(node.operand, d))
@@ -180,55 +182,55 @@ class _Builder:
             if isinstance(node.op, ast.Pow):
                 return self._power(left, right)
             if isinstance(node.op, ast.Div) and right == 0:
-                _fail("it divides by zero")
+                _fail(_("it divides by zero"))
             op = _BINOPS[type(node.op)]
             out = {"+": lambda: left + right, "-": lambda: left - right,
                    "*": lambda: left * right, "/": lambda: left / right}[op]()
             return _check_number(out)
         if isinstance(node, ast.Call):
             if not isinstance(node.func, ast.Name):
-                _fail("only the functions " + ", ".join(sorted(self.functions))
-                      + " may be called (no attributes or methods)")
+                _fail(_("only the functions {names} may be called (no attributes or methods)")
+                      .format(names=", ".join(sorted(self.functions))))
             name = node.func.id
             if name not in self.functions:
-                _fail(f"`{name}` is not one of the allowed functions "
-                      f"({', '.join(sorted(self.functions))})")
+                _fail(_("`{name}` is not one of the allowed functions ({names})")
+                      .format(name=name, names=", ".join(sorted(self.functions))))
             if node.keywords or len(node.args) != 1 or isinstance(node.args[0], ast.Starred):
-                _fail(f"{name}(...) takes exactly one argument")
+                _fail(_("{name}(...) takes exactly one argument").format(name=name))
             arg = self._scalar(self.build(node.args[0], d))
             return self.functions[name](arg)
         if isinstance(node, (ast.List, ast.Tuple)):
             return [self.build(e, d) for e in node.elts]
         if isinstance(node, ast.Attribute):
-            _fail("attribute access (a dot after a name) is not allowed")
+            _fail(_("attribute access (a dot after a name) is not allowed"))
         what = type(node).__name__
-        _fail(f"this kind of expression ({what}) is not allowed; use numbers, the task's names, "
-              "+ - * / ** and brackets")
+        _fail(_("this kind of expression ({what}) is not allowed; use numbers, the task's names, "
+                "+ - * / ** and brackets").format(what=what))
 
     @staticmethod
     def _scalar(value):
         if isinstance(value, list):
-            _fail("a list cannot be used inside a formula")
+            _fail(_("a list cannot be used inside a formula"))
         return value
 
     @staticmethod
     def _power(base, exponent):
         if exponent.free_symbols:
-            _fail("exponents must be numbers")
+            _fail(_("exponents must be numbers"))
         if not exponent.is_Rational:
-            _fail("exponents must be whole numbers or fractions")
+            _fail(_("exponents must be whole numbers or fractions"))
         if abs(exponent) > MAX_POWER or exponent.q > MAX_POWER:
-            _fail(f"powers are limited to exponents of at most {MAX_POWER}")
+            _fail(_("powers are limited to exponents of at most {n}").format(n=MAX_POWER))
         if base == 0 and exponent < 0:
-            _fail("it divides by zero")
+            _fail(_("it divides by zero"))
         return _check_number(sp.Pow(base, exponent))
 
 
 class _UnknownName(NotAnAnswer):
     def __init__(self, name, allowed):
         self.name, self.allowed = name, allowed
-        super().__init__(f"not an answer: `{name}` is not a name of this task or an allowed "
-                         f"function")
+        super().__init__(_("not an answer: {why}").format(
+            why=_("`{name}` is not a name of this task or an allowed function").format(name=name)))
 
 
 def parse_answer(text: str, names: dict[str, sp.Basic], aliases: dict[str, str] | None = None,
@@ -261,20 +263,21 @@ def parse_answer(text: str, names: dict[str, sp.Basic], aliases: dict[str, str] 
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if len(text) > MAX_CHARS:
-        _fail(f"the answer is {len(text)} characters long; answers are at most {MAX_CHARS}")
+        _fail(_("the answer is {n} characters long; answers are at most {most}")
+              .format(n=len(text), most=MAX_CHARS))
     functions = FUNCTIONS if functions is None else functions
     text = normalise(text, aliases).strip()
     if not text:
-        _fail("the answer is empty")
+        _fail(_("the answer is empty"))
     joined = _with_products(text, functions)
     try:
         tree = ast.parse(joined, mode="eval")
     except (SyntaxError, ValueError, RecursionError, MemoryError):
-        _fail("it does not parse as a formula (check the brackets and the operators)")
+        _fail(_("it does not parse as a formula (check the brackets and the operators)"))
     try:
         return _Builder(dict(names), functions).build(tree)
     except RecursionError:
-        _fail(f"the answer is nested more than {MAX_DEPTH} levels deep")
+        _fail(_("the answer is nested more than {n} levels deep").format(n=MAX_DEPTH))
 
 
 def bound_sympy(expr: sp.Basic) -> sp.Basic:
@@ -289,15 +292,15 @@ def bound_sympy(expr: sp.Basic) -> sp.Basic:
         node = stack.pop()
         count += 1
         if count > MAX_NODES:
-            _fail(f"the expression has more than {MAX_NODES} parts")
+            _fail(_("the expression has more than {n} parts").format(n=MAX_NODES))
         if not isinstance(node, _ALLOWED_CLASSES):
-            _fail(f"{type(node).__name__} is not allowed in an answer (allowed: numbers, the "
-                  "task's names, + - * / **, sqrt, abs, exp, log, sin, cos, tan)")
+            _fail(_("{what} is not allowed in an answer (allowed: numbers, the task's names, "
+                    "+ - * / **, sqrt, abs, exp, log, sin, cos, tan)").format(what=type(node).__name__))
         if isinstance(node, sp.Number):
             _check_number(node)
         if isinstance(node, sp.Pow):
             e = node.exp
             if not e.is_Rational or abs(e) > MAX_POWER or e.q > MAX_POWER:
-                _fail(f"powers are limited to number exponents of at most {MAX_POWER}")
+                _fail(_("powers are limited to number exponents of at most {n}").format(n=MAX_POWER))
         stack.extend(node.args)
     return expr
