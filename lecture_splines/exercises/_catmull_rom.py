@@ -131,7 +131,10 @@ def _weight_report(k: int, answer: dict, correct: dict) -> str:
     if tau_free and len(at_half) == len(wrong):
         parts.append(_("your weights are right only for tau = 1/2: keep tau as a symbol"))
     elif tau_free:
-        parts.append(_("{points} should have a weight that depends on tau").format(
+        # TRANSLATORS: the same English for one point or several
+        parts.append(ngettext("{points} should have a weight that depends on tau",
+                              "{points} should have a weight that depends on tau",
+                              len(tau_free)).format(
             points=join_names([_point_name(p) for p in tau_free])))
     return "; ".join(parts) + "."
 
