@@ -16,6 +16,8 @@ import ipywidgets as w
 import numpy as np
 
 from .. import style
+from ..i18n import N_
+from ..i18n import gettext as _
 from ..catmull_rom import CatmullRom
 from ..cubic_spline import BC, CubicSpline
 from ..kochanek_bartels import KochanekBartels
@@ -24,7 +26,8 @@ from ._catmull_rom import SAMPLES_PER_SEGMENT, CatmullRomUI
 from ._natural import DOMAIN, FUNCTIONS, NaturalSplineUI
 
 #: The named knot spacings |p_{j+1} - p_j|^α of the α dropdown.
-ALPHAS = (("uniform α = 0", 0.0), ("centripetal α = 0.5", 0.5), ("chordal α = 1", 1.0))
+# TRANSLATORS: the knot spacing (parametrization) of a Catmull-Rom curve, a dropdown option
+ALPHAS = ((N_("uniform α = 0"), 0.0), (N_("centripetal α = 0.5"), 0.5), (N_("chordal α = 1"), 1.0))
 TCB_RANGE = (-1.0, 1.0)
 #: Step of the central difference for the clamped slopes: 1e-6 of the domain width
 #: (truncation ~h² f'''/6 and rounding ~eps/h are both ~1e-10 for the demo's f).
@@ -48,6 +51,18 @@ def clamped_slopes(f, x):
         raise ValueError("x must hold at least one node, got an empty array")
     ends = x[[0, -1]]
     return (fx(ends + SLOPE_STEP) - fx(ends - SLOPE_STEP)) / (2 * SLOPE_STEP)
+
+
+# TRANSLATORS: the end conditions of a cubic spline (dropdown options, legends, tables),
+# scipy's bc_type names; Polish: warunki brzegowe naturalne / zaciśnięte / not-a-knot / okresowe
+BC_LABELS = (N_("natural"), N_("clamped"), N_("not-a-knot"), N_("periodic"))
+
+
+def _bc_options():
+    """The bc dropdown's options: the BC names, labelled in the current language
+    (plain names when the labels are the names, as in English)."""
+    labels = [_(name) for name in BC_LABELS]
+    return list(BC) if labels == list(BC) else list(zip(labels, BC))
 
 
 def _check_alpha(alpha):
@@ -78,16 +93,16 @@ class BeyondCurvesUI(CatmullRomUI):
 
     def _build(self):
         super()._build()
-        options = list(ALPHAS)
+        options = [(_(label), value) for label, value in ALPHAS]
         if self._alpha0 not in dict(ALPHAS).values():
             options.append((f"α = {self._alpha0:g}", self._alpha0))
         self._dropdown("alpha", options, self._alpha0, "α")
         for name, value in zip("TCB", self._tcb0):
             lo, hi = min(TCB_RANGE[0], value), max(TCB_RANGE[1], value)
             self._slider(name, w.FloatSlider, value, lo, hi, 0.05, name, ".2f")
-        self.artists["curve"].set_label("Catmull-Rom, chosen α")
-        self.artists["tangents"].set_label("Catmull-Rom tangents p'(tᵢ)")
-        self._line(self.ax, "kb", **style.kw("other", label="Kochanek-Bartels (TCB)"))
+        self.artists["curve"].set_label(_("Catmull-Rom, chosen α"))
+        self.artists["tangents"].set_label(_("Catmull-Rom tangents p'(tᵢ)"))
+        self._line(self.ax, "kb", **style.kw("other", label=_("Kochanek-Bartels (TCB)")))
 
     def _compute(self):
         c = self.controls
@@ -125,9 +140,9 @@ class EndConditionsUI(NaturalSplineUI):
 
     def _build(self):
         super()._build()
-        self._dropdown("bc", list(BC), self._bc0, "end condition")
-        self.artists["S"].set_label("S on [a, b]")
-        self.artists["S_beyond"].set_label("continuation beyond")
+        self._dropdown("bc", _bc_options(), self._bc0, _("end condition"))
+        self.artists["S"].set_label(_("S on [a, b]"))
+        self.artists["S_beyond"].set_label(_("continuation beyond"))
 
     def _spline(self, x, y):
         bc = self.controls["bc"].value
@@ -135,7 +150,7 @@ class EndConditionsUI(NaturalSplineUI):
         return CubicSpline(x, y, bc, **slopes)
 
     def _caption_parts(self):
-        return super()._caption_parts() + [f"bc = {self.controls['bc'].value}"]
+        return super()._caption_parts() + [_("bc = {bc}").format(bc=_(self.controls["bc"].value))]
 
 
 def beyond_curves_ui(*, points=None, tau=0.5, ends="lecture", alpha=0.5, tcb=(0, 0, 0),
