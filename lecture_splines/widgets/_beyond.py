@@ -16,10 +16,10 @@ import ipywidgets as w
 import numpy as np
 
 from .. import style
-from ..i18n import N_
-from ..i18n import gettext as _
 from ..catmull_rom import CatmullRom
 from ..cubic_spline import BC, CubicSpline
+from ..i18n import N_
+from ..i18n import gettext as _
 from ..kochanek_bartels import KochanekBartels
 from .._validate import as_real_array, check_choice, check_finite, check_real
 from ._catmull_rom import SAMPLES_PER_SEGMENT, CatmullRomUI
