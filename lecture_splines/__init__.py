@@ -28,7 +28,7 @@ into numeric code by :mod:`.codegen`, and held against an independent reference 
 from . import codegen, symbolic
 from .bspline import BSplineCurve, interpolate_bspline
 from .catmull_rom import CatmullRom
-from .i18n import get_language, set_language, tr
+from .i18n import get_language, pgettext, set_language, tr
 from .cubic_spline import CubicSpline
 from .kochanek_bartels import KochanekBartels
 from .lecture_checks import check_lecture
@@ -48,6 +48,7 @@ __all__ = [
     "get_language",
     "interpolate_bspline",
     "pia_fit",
+    "pgettext",
     "pia_spectrum",
     "set_language",
     "symbolic",

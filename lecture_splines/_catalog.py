@@ -3,8 +3,8 @@ files, compile the ``.mo`` files (Babel).
 
 ``python -m lecture_splines._catalog`` (``make catalog``) does all three:
 
-1. **extract** every string passed to ``_``, ``N_``, ``gettext``, ``ngettext`` or
-   ``tr`` in the package's modules and in the code cells of the English notebooks
+1. **extract** every string passed to ``_``, ``N_``, ``gettext``, ``ngettext``,
+   ``pgettext``, ``NP_`` or ``tr`` in the package's modules and in the code cells of the English notebooks
    (``notebooks/*.ipynb`` and ``assignments/source``), with ``# TRANSLATORS:`` comments;
 2. **merge** them into ``locale/<lang>/LC_MESSAGES/lecture_splines.po``: a new string
    gets an empty translation, a changed one a *fuzzy* guess (Babel's), a string no
@@ -33,7 +33,8 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = Path(__file__).resolve().parent
 #: gettext keywords: function name -> argument indices of the messages
 _EPOCH = __import__("datetime").datetime(2026, 12, 15, tzinfo=__import__("datetime").timezone.utc)
-KEYWORDS = {"_": None, "N_": None, "gettext": None, "tr": None, "ngettext": (1, 2)}
+KEYWORDS = {"_": None, "N_": None, "gettext": None, "tr": None, "ngettext": (1, 2),
+            "pgettext": ((1, "c"), 2), "NP_": ((1, "c"), 2)}
 COMMENT_TAGS = ("TRANSLATORS:",)
 
 

@@ -34,8 +34,8 @@ import gettext as _gettext
 import os
 from pathlib import Path
 
-__all__ = ["DOMAIN", "LANGUAGES", "LOCALE_DIR", "N_", "get_language", "gettext", "ngettext",
-           "set_language", "tr"]
+__all__ = ["DOMAIN", "LANGUAGES", "LOCALE_DIR", "NP_", "N_", "get_language", "gettext", "grouped",
+           "ngettext", "pgettext", "set_language", "tr"]
 
 #: The languages the course is written in (the first is the source language).
 LANGUAGES = ("en", "pl")
@@ -102,6 +102,30 @@ def gettext(message: str) -> str:
 def ngettext(singular: str, plural: str, n: int) -> str:
     """The singular or plural form for ``n`` in the current language (Polish has three)."""
     return _catalogue(_current).ngettext(singular, plural, n)
+
+
+def pgettext(context: str, message: str) -> str:
+    """``message`` in the current language, in ``context`` (one English word that
+    needs two Polish ones: "uniform" nodes are *równomierne*, a "uniform"
+    parameterization is *równomierna*)."""
+    return _catalogue(_current).pgettext(context, message)
+
+
+def NP_(context: str, message: str) -> str:
+    """:func:`N_` with a context: translate it with ``pgettext(context, message)``."""
+    return message
+
+
+def grouped(number: int) -> str:
+    """A whole number with its digits grouped by thousands as the current language
+    writes it: ``7,992`` in English, ``7 992`` in Polish (a no-break space; a comma
+    there would read as a decimal comma).
+
+    >>> set_language("pl"), grouped(664668666), set_language("en"), grouped(664668666)
+    ('pl', '664\xa0668\xa0666', 'en', '664,668,666')
+    """
+    text = f"{int(number):,d}"
+    return text if _current == "en" else text.replace(",", "\u00a0")
 
 
 def N_(message: str) -> str:

@@ -9,7 +9,7 @@ from matplotlib.collections import LineCollection
 
 from .. import bspline as _bs
 from .. import style
-from ..i18n import N_, ngettext
+from ..i18n import NP_, N_, ngettext, pgettext
 from ..i18n import gettext as _
 from .._validate import check_choice, check_int
 from ._catmull_rom import LECTURE_POINTS
@@ -21,11 +21,11 @@ BASIS_COLORS = style.BASIS_COLORS
 #: how a parameterization (its name in the code, the dropdown's value) is shown
 PARAMETERIZATION_LABELS = {
     # TRANSLATORS: a kind of parameterization (implied noun "parameterization"): equally spaced
-    "uniform": N_("uniform"),
+    "uniform": NP_("parameterization", "uniform"),
     # TRANSLATORS: a kind of parameterization (implied noun "parameterization"): chord length
-    "chord": N_("chord"),
+    "chord": NP_("parameterization", "chord"),
     # TRANSLATORS: a kind of parameterization (implied noun "parameterization")
-    "centripetal": N_("centripetal"),
+    "centripetal": NP_("parameterization", "centripetal"),
 }
 #: the caption's words for the three checkboxes, off and on
 SHOWN = {
@@ -55,7 +55,7 @@ class BSplineInterpolationUI(PointEditor):
         c = self.controls
         self._slider("degree", w.IntSlider, self._degree0, DEGREES[0], max(DEGREES[1], self._degree0), 1,
                      _("degree p"))
-        options = [(_(PARAMETERIZATION_LABELS[m]), m) for m in _bs.PARAMETERIZATIONS]
+        options = [(pgettext("parameterization", PARAMETERIZATION_LABELS[m]), m) for m in _bs.PARAMETERIZATIONS]
         # TRANSLATORS: label of the dropdown choosing the parameterization of the data points
         self._dropdown("parameterization", options, self._param0, _("parameters"))
         for name, value, label in zip(("polygon", "knots", "basis"), self._shows0,
@@ -107,7 +107,7 @@ class BSplineInterpolationUI(PointEditor):
         c = self.controls
         parts = [_("degree p = {p}").format(p=c["degree"].value),
                  _("parameterization = {name}").format(
-                     name=_(PARAMETERIZATION_LABELS[c["parameterization"].value]))]
+                     name=pgettext("parameterization", PARAMETERIZATION_LABELS[c["parameterization"].value]))]
         if self.valid:
             n = self.state.curve.knots.size
             parts.append(ngettext("{n} knot", "{n} knots", n).format(n=n))
