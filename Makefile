@@ -89,9 +89,12 @@ handouts: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks
 
-# Your own copy of the exercises in student/: never overwrites a notebook already there.
+# Your own copy of the exercises in student/: never overwrites a notebook already there
+# (EDITION=pl: the Polish exercises).
+EDITION ?= en
 exercises: $(STAMP)
-	$(BIN)/python -m lecture_splines.exercises.copy notebooks/exercises student
+	$(BIN)/python -m lecture_splines.exercises.copy \
+	  $(if $(filter pl,$(EDITION)),notebooks/pl/exercises,notebooks/exercises) student
 
 # Regenerate notebooks/exercises and notebooks/solutions from assignments/source (nbgrader),
 # and the Polish ones (notebooks/pl/...) from assignments/pl/source.
@@ -103,7 +106,6 @@ assignments: $(STAMP)
 # DIR/grades.csv and DIR/feedback/. No JupyterHub, no network.
 JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 # EDITION=pl: the Polish edition was handed out (Polish feedback).
-EDITION ?= en
 grade: $(STAMP)
 	@[ -n "$(SUBMISSIONS)" ] || { echo "usage: make grade SUBMISSIONS=DIR [JOBS=N] [EDITION=pl]"; exit 2; }
 	$(BIN)/python -m lecture_splines.exercises.grade "$(SUBMISSIONS)" --jobs $(JOBS) --language $(EDITION)

@@ -45,9 +45,10 @@ def _solutions():
             for c in nb.cells if c.metadata.get("nbgrader", {}).get("solution")}
 
 
-def _submit(root: Path, student: str, answers: dict[str, str]) -> Path:
+def _submit(root: Path, student: str, answers: dict[str, str],
+            exercises: Path = course.EXERCISES) -> Path:
     """The released student copy with some answer cells replaced (by grade_id)."""
-    nb = nbformat.read(course.EXERCISES / NOTEBOOK, 4)
+    nb = nbformat.read(exercises / NOTEBOOK, 4)
     for c in nb.cells:
         gid = c.metadata.get("nbgrader", {}).get("grade_id")
         if gid in answers:
@@ -197,3 +198,29 @@ def test_a_shard_out_of_time_is_stopped_and_scored_zero(tmp_path):
                           budget_per_notebook=0.5)
     assert any("ran out of time" in n for n in summary["notes"])
     assert float(_rows(subs)["zoe"]["score"]) == 0
+
+
+def test_the_polish_edition_is_graded_with_polish_feedback(tmp_path):
+    """make grade ... EDITION=pl: the Polish copies, graded against the Polish source,
+    get Polish feedback and the same scores; an English copy handed in to the Polish
+    class is graded too, with a note."""
+    polish_exercises = course.EDITIONS["pl"][1]
+    subs = tmp_path / "submissions"
+    sol = _solutions()  # the code of the answers is the same in both editions
+    _submit(subs, "ola", sol, exercises=polish_exercises)
+    _submit(subs, "jan", {"task1_answer": "answer = (1, 2)"}, exercises=polish_exercises)
+    _submit(subs, "tom", sol)  # the English copy
+    summary = grade_class(subs, jobs=1, timeout=10, log=lambda *a: None, language="pl")
+    auto, _ = _points()
+    rows = _rows(subs)
+    assert float(rows["ola"]["raw_score"]) == sum(auto.values()) == float(rows["tom"]["raw_score"])
+    assert float(rows["jan"]["raw_score"]) == 0
+    jan = _feedback(subs, "jan")
+    assert "Ćwiczenia 01" in jan and "Jeszcze nie (naturalna funkcja sklejana, zadanie 1" in jan
+    assert "Brak odpowiedzi (naturalna funkcja sklejana, zadanie 2" in jan
+    assert "Not yet" not in jan and "Not answered yet" not in jan
+    assert "Ćwiczenia 01" in _feedback(subs, "ola")  # (a passed check shows nothing)
+    assert [n for n in summary["notes"] if n.startswith("tom/")] == [
+        f"tom/{ASSIGNMENT}: handed in the en edition; graded as the pl one (--language)"]
+    with pytest.raises(ValueError, match="language must be one of en, pl, got 'de'"):
+        grade_class(subs, language="de")

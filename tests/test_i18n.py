@@ -99,10 +99,10 @@ def test_reports_follow_the_language():
     points = np.array([[0, 0], [1, 2], [3, 3], [4, 1], [6, 2], [7, 0], [9, 1]], float)
     set_language("en")
     english = lecture_splines.check_lecture().table()
-    history_en = repr(lecture_splines.pia_fit(points, tol=1e-6))
+    history_en = str(lecture_splines.pia_fit(points, tol=1e-6))
     set_language("pl")
     polish = lecture_splines.check_lecture().table()
-    history_pl = repr(lecture_splines.pia_fit(points, tol=1e-6))
+    history_pl = str(lecture_splines.pia_fit(points, tol=1e-6))
     assert polish != english and set("ąćęłńóśźż") & set(polish)
     assert history_pl != history_en
 
