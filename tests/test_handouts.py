@@ -201,7 +201,9 @@ def test_handout_pdf(handouts, path):
     assert pages >= 2, f"{pdf.name} has {pages} page(s)"
     nb = nbformat.read(path, as_version=4)
     title = _handouts.title(nb)
-    assert _squash(title) in _squash(_text(pdf, 1)), f"page 1 of {pdf.name} does not show the title {title!r}"
+    # (pdftotext joins a title wrapped at a hyphen, "B-|spline", without the hyphen)
+    flat = lambda text: _squash(text).replace("-", "")  # noqa: E731
+    assert flat(title) in flat(_text(pdf, 1)), f"page 1 of {pdf.name} does not show the title {title!r}"
     text = _text(pdf)
     # TeX inside code the handout shows (a matplotlib label r"$\\tau$") is code, not math.
     shown = _squash(" ".join(_shown_code(_handouts.prepare(nb))))

@@ -1,7 +1,7 @@
 """Issue 15: a Polish topic notebook in JupyterLab: it runs, and its demo speaks Polish.
 
 The English notebook and its Polish twin (notebooks/pl/) are opened and run in turn;
-the Polish one must show its title, the demo's caption, control labels, and the
+the Polish one must show its Polish title, the demo's caption, control labels, and the
 figure's legend and axis labels (read from the kernel: they are drawn on a canvas) in
 Polish: other words than the English notebook shows, with Polish letters, and the demo
 must still respond (a slider step renames the caption's value and redraws). A
@@ -47,7 +47,10 @@ def test_polish_notebook_runs_and_its_demo_speaks_polish(lab_server, page):
     assert (english["language"], polish["language"]) == ("en", "pl")
     for what in ("title", "caption"):
         assert polish[what] != english[what], (what, polish[what])
-    assert POLISH & set(polish["title"]), polish["title"]
+    import nbformat
+
+    heading = nbformat.read(lab.NOTEBOOKS / "pl" / NAME, as_version=4).cells[0].source.splitlines()[0]
+    assert polish["title"] == heading.lstrip("# ").strip(), (polish["title"], heading)
     words = lambda texts: {t for t in texts if sum(ch.isalpha() for ch in t) >= 3}  # noqa: E731
     assert words(polish["labels"]), polish["labels"]
     untranslated = words(polish["labels"]) & words(english["labels"])
