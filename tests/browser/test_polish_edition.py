@@ -8,6 +8,7 @@ must still respond (a slider step renames the caption's value and redraws). A
 screenshot is saved to tests/browser/screenshots/pl-02_catmull_rom.png.
 """
 import ast
+import re
 
 import pytest
 
@@ -51,7 +52,9 @@ def test_polish_notebook_runs_and_its_demo_speaks_polish(lab_server, page):
 
     heading = nbformat.read(lab.NOTEBOOKS / "pl" / NAME, as_version=4).cells[0].source.splitlines()[0]
     assert polish["title"] == heading.lstrip("# ").strip(), (polish["title"], heading)
-    words = lambda texts: {t for t in texts if sum(ch.isalpha() for ch in t) >= 3}  # noqa: E731
+    # (ipympl's own canvas label "Figure 0" is the widget library's, not the lesson's)
+    words = lambda texts: {t for t in texts if sum(ch.isalpha() for ch in t) >= 3  # noqa: E731
+                           and not re.fullmatch(r"Figure \d+", t)}
     assert words(polish["labels"]), polish["labels"]
     untranslated = words(polish["labels"]) & words(english["labels"])
     assert not untranslated, f"control labels still in English: {sorted(untranslated)}"
