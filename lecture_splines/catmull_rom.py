@@ -28,6 +28,8 @@ import numpy as np
 import sympy as sp
 
 from . import codegen
+from .i18n import get_language, ngettext
+from .i18n import gettext as _
 from ._ppoly import derivative_coefficients, horner_rows
 from ._validate import (
     as_points,
@@ -441,6 +443,24 @@ class CatmullRom:
             f"CatmullRom({count} points in {dim}-D, tau={self.tau:g}, ends={self.ends!r}, "
             f"alpha={self.alpha:g}, {self.n_segments} segments, t in [0, {self.domain[1]:.6g}])"
         )
+
+    def __str__(self) -> str:
+        """What :func:`print` and the notebook show: the repr's summary in the course's
+        language (:func:`.set_language`); in English the repr itself."""
+        if get_language() == "en":
+            return repr(self)
+        count, dim = self.points.shape
+        parts = [ngettext("{n} point in {d}-D", "{n} points in {d}-D", count).format(n=count, d=dim),
+                 f"tau={self.tau:g}", f"ends={self.ends!r}"]
+        end = self.n_segments if self._intervals is None else self.domain[1]
+        if self._intervals is not None:
+            parts.append(f"alpha={self.alpha:g}")
+        parts.append(ngettext("{n} segment", "{n} segments", self.n_segments).format(n=self.n_segments))
+        parts.append(_("t in [0, {end}]").format(end=f"{end:.6g}"))
+        return f"CatmullRom({', '.join(parts)})"
+
+    def _repr_pretty_(self, printer, cycle) -> None:
+        printer.text(str(self))
 
     def _locate(self, t):
         """Validated t -> (t array, segment index, local u), all flattened."""

@@ -159,3 +159,13 @@ def test_catalogue_check_finds_a_stale_mo(tmp_path):
                   encoding="utf-8")
     found = _catalog.problems(**where)
     assert len(found) == 1 and "out of step" in found[0]
+
+
+def test_printed_curves_follow_the_language_and_repr_does_not():
+    curve = lecture_splines.CatmullRom([[0, 0], [1, 2], [3, 3], [4, 1], [6, 2]], tau=0.5)
+    english = repr(curve)
+    assert str(curve) == english == ("CatmullRom(5 points in 2-D, tau=0.5, ends='lecture', "
+                                      "4 segments, t in [0, 4])")
+    set_language("pl")
+    assert repr(curve) == english
+    assert str(curve) == "CatmullRom(5 punktów w 2D, tau=0.5, ends='lecture', 4 segmenty, t w [0, 4])"

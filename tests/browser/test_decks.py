@@ -11,7 +11,8 @@ after each the canvas equals the kernel's figure pixel for pixel.
 
 Screens: 1280x720 at 100 % zoom, and 1920x1080 at 150 % browser zoom (the README's
 advice), which lays the slide out in the same 1280x720 CSS pixels at 1.5 device pixels
-each. Screenshots: tests/browser/screenshots/deck-<notebook>-<W>x<H>.png.
+each. Screenshots: tests/browser/screenshots/deck-<notebook>-<W>x<H>.png (the Polish
+deck of 02 too: deck-pl-02_catmull_rom-...).
 """
 import time
 
@@ -23,7 +24,8 @@ from test_notebooks_in_browser import _assert_browser_shows_kernel_figure, _drag
 
 pytestmark = pytest.mark.browser
 
-DECKS = ("02_catmull_rom.ipynb", "03_bspline_global_interpolation.ipynb")
+# (and the Polish deck of 02: longer words, the same slides)
+DECKS = ("02_catmull_rom.ipynb", "03_bspline_global_interpolation.ipynb", "pl/02_catmull_rom.ipynb")
 SCREENS = {  # name -> (CSS viewport, device pixels per CSS pixel)
     "1280x720": ({"width": 1280, "height": 720}, 1),
     "1920x1080": ({"width": 1280, "height": 720}, 1.5),
@@ -103,7 +105,7 @@ def test_deck_reaches_the_demo_and_it_is_live(lab_server, deck_page, name, reque
     assert box and box["height"] <= height, f"the demo output is {box and box['height']:.0f} px tall, the screen {height}"
     canvas = nb.top_canvas_box()
     assert canvas["width"] >= MIN_CANVAS_SHARE * page.viewport_size["width"], canvas
-    shot = SCREENSHOTS / f"deck-{name.removesuffix('.ipynb')}-{screen}.png"
+    shot = SCREENSHOTS / f"deck-{name.removesuffix('.ipynb').replace('/', '-')}-{screen}.png"
     SCREENSHOTS.mkdir(exist_ok=True)
 
     # The slider: τ where there is one, else the first.
