@@ -19,6 +19,7 @@ lists a used string without translation, a fuzzy entry, a translation whose
 from __future__ import annotations
 
 import ast
+import datetime
 import io
 import sys
 from pathlib import Path
@@ -32,7 +33,8 @@ __all__ = ["KEYWORDS", "compile_catalogues", "extract", "problems", "update"]
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = Path(__file__).resolve().parent
 #: gettext keywords: function name -> argument indices of the messages
-_EPOCH = __import__("datetime").datetime(2026, 12, 15, tzinfo=__import__("datetime").timezone.utc)
+#: the header dates of a new catalogue (fixed: no diff on every run)
+_EPOCH = datetime.datetime(2026, 12, 15, tzinfo=datetime.timezone.utc)
 KEYWORDS = {"_": None, "N_": None, "gettext": None, "tr": None, "ngettext": (1, 2),
             "pgettext": ((1, "c"), 2), "NP_": ((1, "c"), 2)}
 COMMENT_TAGS = ("TRANSLATORS:",)

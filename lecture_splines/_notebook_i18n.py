@@ -138,15 +138,17 @@ def _without_comments(code: str) -> list[tuple[int, str]] | None:
 
 
 def _code_for_tokens(code: str) -> str:
-    return "\n".join("pass  #" + ln if ln.lstrip().startswith(("%", "!")) else ln
+    # An IPython magic or shell line is not Python: tokenize it as a string literal, so
+    # it is compared like code (not like a comment) and the line numbers stay.
+    return "\n".join(ln[: len(ln) - len(ln.lstrip())] + repr(ln.lstrip())
+                     if ln.lstrip().startswith(("%", "!")) else ln
                      for ln in code.split("\n"))
 
 
 def needs_block(cell) -> bool:
     """A code cell needs a translation block when it has prose comments."""
     found = _comments(_code_for_tokens(cell.source)) or []
-    return any(not _MARKER.match(c) and not _TECHNICAL.match(c) for _, c in found
-               if not c.startswith("pass  #"))
+    return any(not _MARKER.match(c) and not _TECHNICAL.match(c) for _, c in found)
 
 
 def _code_problem(en: str, pl: str) -> str | None:
@@ -194,7 +196,6 @@ def translated_notebook(en_path: Path, tr_path: Path, old=None):
                 cell.outputs, cell.execution_count = prev.outputs, prev.execution_count
             else:
                 cell.outputs, cell.execution_count = [], None
-    nb.metadata.setdefault("lecture_splines", {})
     nb.metadata["lecture_splines"] = {"language": LANGUAGE,
                                       "translated_from": en_path.relative_to(ROOT).as_posix()
                                       if en_path.is_relative_to(ROOT) else en_path.name}
