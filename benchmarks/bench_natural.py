@@ -3,7 +3,8 @@
 Construction at n = 1e3 and 1e5 nodes (targets <= 1.0x), evaluation at 1e6 random
 points (<= 1.0x) and at 1e6 sorted points, as a plot asks: target <= 1.0x also for
 sorted points with n = 1e5 nodes (issue 11; the sorted path counts the breakpoints
-among the points once, see ``PiecewiseCubic._evaluate_sorted``). Nodes are
+among the points superblock by superblock, while the points are in the cache, see
+``PiecewiseCubic._evaluate_sorted``). Nodes are
 non-uniform (sorted uniform random numbers, the worst case for the bucket search
 short of clustering) and uniform. Our interval search table is built on the first
 evaluation and cached; the "first evaluation" rows include that cost.

@@ -259,41 +259,81 @@ class PiecewiseCubic:
         return self._columns[nu]
 
     def _evaluate_sorted(self, t, out, columns):
-        """Sorted points (plots): the breakpoints merged into t once, then by blocks.
+        """Sorted points (plots), by superblocks of _SUPER windows of _SAMPLE points.
 
-        Each piece holds a run of consecutive points, so ``np.repeat`` of the table
-        rows replaces the per-point search and gathers. The runs come from one search
-        of the breakpoints among all points (:func:`_sorted_counts`), and the blocks
-        are whole runs of pieces (about _CHUNK points each), so a block needs no
-        search of its own. Same numbers as :meth:`_evaluate_block`, bit for bit.
+        Each piece holds a run of consecutive points, so ``np.repeat`` replaces the
+        per-point search (and, for long runs, the gathers). The runs come from the
+        positions of the breakpoints among the points:
+
+        1. the piece of every _SAMPLE-th point by the bucket search (:meth:`_locate`),
+           P_i = #(breakpoints <= t[i _SAMPLE]), once for all points;
+        2. then superblock by superblock (about 65 000 points, 0.5 MB, so that the
+           point values stay in the L2 cache for both steps that follow): each
+           breakpoint g with P_i <= g < P_(i+1) lies in (t[i _SAMPLE], t[(i+1) _SAMPLE]],
+           so its count #(t < g) is one of _SAMPLE candidates, which
+           log2(_SAMPLE) = 7 branchless halvings find (:func:`_count_below`);
+        3. the pieces of the superblock evaluated from their runs
+           (:meth:`_evaluate_runs` / :meth:`_evaluate_pieces`).
+
+        Counting the breakpoints where the points are about to be evaluated, rather
+        than over all points first, is what makes this faster than scipy: the
+        gathers of each breakpoint's halvings read t from the cache, not from memory
+        (1.4-2 ms less, 12-14 %, at n = 1e5 and 1e6 points, measured side by side
+        against counting first).
+        Same numbers as :meth:`_evaluate_block`, bit for bit.
         """
-        size = t.size
-        first, last, counts = self._sorted_counts(t)
-        # counts[j] = #(t < breaks[first + j]): piece first + j holds the points
-        # bounds[j] .. bounds[j + 1] - 1 with bounds = [0, *counts, size].
-        bounds = np.empty(last - first + 2, dtype=np.intp)
-        bounds[0], bounds[-1] = 0, size
-        bounds[1:-1] = counts
-        runs = np.diff(bounds)
-        pieces = runs.size
-        step = max(1, (_CHUNK * pieces) // size)
-        origin = self._origin
-        units = self._units
-        if size >= _LONG_RUNS * pieces:  # long runs: np.repeat of each column is cheapest
-            self._evaluate_runs(t, out, columns, first, bounds, runs, step)
-            return
-        local = np.arange(step)
+        m = t.size
+        at = np.arange(0, m + _SAMPLE - 1, _SAMPLE)
+        at[-1] = m - 1  # the last point closes the last window
+        P = self._locate(t[at])  # P[0] = piece of t[0], P[-1] = piece of t[-1]
+        windows = at.size - 1
+        breaks = self._breaks
+        # Long runs on average (few breakpoints): their count is cheap from memory
+        # too, and superblocks would only add their overhead (~0.1 ms each).
+        span = windows if (P[-1] - P[0] + 1) * _LONG_RUNS <= m else _SUPER
+        for i0 in range(0, windows, span):
+            i1 = min(i0 + span, windows)
+            lo = at[i0]
+            hi = at[i1] if i1 < windows else m  # the last superblock ends with t[-1]
+            first, last = int(P[i0]), int(P[i1])
+            # bounds[j] .. bounds[j + 1] - 1: the points (from lo) of piece first + j
+            bounds = np.empty(last - first + 2, dtype=np.intp)
+            bounds[0], bounds[-1] = 0, hi - lo
+            start = np.repeat(at[i0:i1] + (1 - lo), np.diff(P[i0:i1 + 1]))
+            bounds[1:-1] = _count_below(t[lo:hi], breaks[first:last], start)
+            runs = np.diff(bounds)
+            if hi - lo >= _LONG_RUNS * runs.size:
+                self._evaluate_runs(t[lo:hi], out[lo:hi], columns, first, bounds, runs)
+            else:
+                self._evaluate_pieces(t[lo:hi], out[lo:hi], columns, first, bounds, runs)
+
+    @staticmethod
+    def _steps(bounds):
+        """Blocks of whole pieces, about _CHUNK points each: (j, k, lo, hi, step) for
+        the pieces j..k-1 (of the superblock) and their points lo..hi-1; ``step`` is
+        the most pieces of one block."""
+        pieces = bounds.size - 1
+        blocks = max(1, round(int(bounds[-1]) / _CHUNK))
+        step = -(-pieces // blocks)  # (no short block left over at the end)
         for j in range(0, pieces, step):
             k = min(j + step, pieces)
             lo, hi = bounds[j], bounds[k]
-            if lo == hi:
-                continue
-            rows = slice(first + j, first + k)
-            # One np.repeat for the (local) piece of every point, then np.take from
-            # the block's rows: np.repeat's copy loop runs as often as each count says
-            # and so mispredicts at every piece; doing that once, not for each of the
-            # five columns, saves a third of the time (measured, random nodes).
+            if lo != hi:
+                yield j, k, lo, hi, step
+
+    def _evaluate_pieces(self, t, out, columns, first, bounds, runs):
+        """:meth:`_evaluate_sorted` for short runs: one np.repeat for the (local)
+        piece of every point, then np.take from the block's rows. np.repeat's copy
+        loop runs as often as each count says and so mispredicts at every piece;
+        doing that once, not for each of the five columns, saves a third of the time
+        (measured, random nodes)."""
+        origin, units = self._origin, self._units
+        local = None
+        for j, k, lo, hi, step in self._steps(bounds):
+            if local is None:
+                local = np.arange(step)
             piece = np.repeat(local[: k - j], runs[j:k])
+            rows = slice(first + j, first + k)
             block = out[lo:hi]
             s = origin[rows].take(piece, mode="wrap")
             np.subtract(t[lo:hi], s, out=s)
@@ -308,17 +348,13 @@ class PiecewiseCubic:
                 col[rows].take(piece, axis=0, out=gathered, mode="wrap")
                 block += gathered
 
-    def _evaluate_runs(self, t, out, columns, first, bounds, runs, step):
+    def _evaluate_runs(self, t, out, columns, first, bounds, runs):
         """:meth:`_evaluate_sorted` for long runs (many points per piece): np.repeat
         of every column, whose copy loop then hardly ever mispredicts. Horner sums
         into the repeated arrays and the last sum straight into ``out`` (no copy of
         the top column into ``out`` first: 0.2-0.5 ms less at n = 1e3, 1e6 points)."""
         origin, units = self._origin, self._units
-        for j in range(0, runs.size, step):
-            k = min(j + step, runs.size)
-            lo, hi = bounds[j], bounds[k]
-            if lo == hi:
-                continue
+        for j, k, lo, hi, _ in self._steps(bounds):
             r = runs[j:k]
             rows = slice(first + j, first + k)
             block = out[lo:hi]
@@ -335,42 +371,6 @@ class PiecewiseCubic:
             for i in range(len(columns) - 2, -1, -1):  # Horner; the last sum into out
                 acc *= s
                 np.add(acc, np.repeat(columns[i][rows], r, axis=0), out=block if i == 0 else acc)
-
-    def _sorted_counts(self, t):
-        """(first, last, counts): for sorted t, the pieces first..last hold t and
-        ``counts = np.searchsorted(t, breaks[first:last], side="left")``, exactly.
-
-        np.searchsorted bisects all of t for every breakpoint (~20 mispredicted
-        steps each, the larger part of a sorted evaluation at n = 1e5). Instead:
-        the pieces of every _SAMPLE-th point by the bucket search (:meth:`_locate`),
-        P_i = #(breakpoints <= t[i _SAMPLE]); the breakpoints g with
-        P_i <= g < P_(i+1) lie in (t[i _SAMPLE], t[(i+1) _SAMPLE]], so their count
-        lies in [i _SAMPLE + 1, (i+1) _SAMPLE]: log2(_SAMPLE) = 5 branchless
-        halvings finish it.
-        """
-        m = t.size
-        first, last = (int(k) for k in np.searchsorted(self._breaks, t[[0, -1]], side="right"))
-        if (last - first) * 64 < m:  # few breakpoints: bisecting is cheaper
-            return first, last, np.searchsorted(t, self._breaks[first:last], side="left")
-        at = np.arange(0, m + _SAMPLE - 1, _SAMPLE)
-        at[-1] = m - 1  # the last point closes the last window
-        P = self._locate(t[at])  # P[0] = first, P[-1] = last
-        keys = self._breaks[first:last]
-        lo = np.repeat(at[:-1], np.diff(P))
-        lo += 1  # count in [lo, lo + _SAMPLE - 1] (the last window may be shorter)
-        probe = np.empty_like(lo)
-        step = np.empty_like(lo)
-        value = np.empty(lo.size)
-        below = np.empty(lo.size, dtype=bool)
-        half = _SAMPLE // 2
-        while half >= 1:  # branchless lower bound among the _SAMPLE candidates
-            np.add(lo, half - 1, out=probe)
-            t.take(probe, out=value, mode="clip")  # past the end: t[-1] >= every key
-            np.less(value, keys, out=below)
-            np.multiply(below, half, out=step)
-            lo += step
-            half //= 2
-        return first, last, lo
 
     def _evaluate_block(self, t, out, columns):
         size = t.size
@@ -443,14 +443,42 @@ class PiecewiseCubic:
 
 
 # From this many points per piece on (on average), sorted evaluation repeats the
-# columns themselves rather than a piece index (see _evaluate_sorted).
+# columns themselves rather than a piece index, and counts the (few) breakpoints
+# among all points at once rather than by superblocks (see _evaluate_sorted).
 _LONG_RUNS = 32
 # Data scales 2^e with |e| <= _MODERATE are used as they are (see __init__).
 _MODERATE = 64
-# _sorted_counts locates every _SAMPLE-th point (a power of two) by the bucket search
-# (32 rather than 16: half the located points for one more halving, 0.45-0.55 ms
-# less at n = 1e5 random nodes, 1e6 sorted points, measured in alternating order)
-_SAMPLE = 32
+# Sorted evaluation locates every _SAMPLE-th point (a power of two) by the bucket
+# search and evaluates superblocks of _SUPER such windows (65 536 points, 512 kB of
+# point values, which stay in the L2 cache while the superblock's breakpoints are
+# counted and its points evaluated). Chosen side by side at n = 1e5, 1e6 sorted
+# points (random and uniform nodes): windows of 32 / 64 / 128 / 256 points took
+# 11.9 / 10.0 / 9.5 / 9.6 ms, superblocks of 32k / 64k / 128k / 256k points
+# 9.7 / 9.5 / 9.5 / 10.6 ms (scipy 12.1 ms).
+_SAMPLE = 128
+_SUPER = 512
+
+
+def _count_below(t, keys, lo):
+    """``np.searchsorted(t, keys, side="left")`` for sorted t and keys, given for each
+    key the first of its _SAMPLE candidate counts: ``lo`` (modified in place) with
+    t[lo - 1] < key <= t[lo + _SAMPLE - 1] (beyond the end of t: t[-1] >= key).
+    Branchless halvings: log2(_SAMPLE) gathers and comparisons per key."""
+    value = np.empty(keys.size)
+    below = np.empty(keys.size, dtype=bool)
+    step = np.empty_like(lo)
+    half = _SAMPLE // 2
+    while half >= 1:  # lower bound among the _SAMPLE candidates
+        if half > t.size:  # (a short last superblock) every probe lo + half - 1 >= t.size
+            half //= 2
+            continue
+        # t[half - 1:][lo] = t[lo + half - 1]; past the end: t[-1] >= every key
+        t[half - 1:].take(lo, out=value, mode="clip")
+        np.less(value, keys, out=below)
+        np.multiply(below, half, out=step)
+        lo += step
+        half //= 2
+    return lo
 
 
 def _exponent(value: float) -> int:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import splines
 import sympy as sp
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 from scipy.interpolate import CubicSpline
 
@@ -368,6 +368,124 @@ def test_sorted_and_unsorted_evaluation_agree_bit_for_bit():
     ref = CubicSpline(x, np.sin(x), bc_type="natural")
     inside = (t >= x[0]) & (t <= x[-1])
     assert np.allclose(s(t)[inside], ref(t[inside]), rtol=1e-12, atol=1e-12)
+
+
+
+def _by_piece(s, t, nu=0):
+    """Reference for sorted evaluation: each point's piece by np.searchsorted and the
+    same Horner steps as the evaluator, so equal to it bit for bit."""
+    piece = np.searchsorted(s._breaks, t, side="right")
+    columns = s._derivative_columns(nu)
+    u = t - s._origin[piece]
+    if s._units is not None:
+        u = np.ldexp(u, -s._units[0])
+    if s.y.ndim > 1:
+        u = u[:, None]
+    out = columns[-1][piece]
+    for col in columns[-2::-1]:
+        out = out * u + col[piece]
+    if s._units is not None:
+        with np.errstate(over="ignore", under="ignore"):  # (the third derivative may be inf)
+            out = np.ldexp(out, s._units[1] - nu * s._units[0])
+    return out
+
+
+def _spy_sorted(s, monkeypatch):
+    """Count the calls of the sorted-points path (so a test knows it ran)."""
+    calls = []
+    inner = s._evaluate_sorted
+    monkeypatch.setattr(s, "_evaluate_sorted", lambda *a: (calls.append(a[0].size), inner(*a))[1])
+    return calls
+
+
+def _tricky_sorted(x, m, rng):
+    """m sorted points: the nodes, their neighbours, repeats, points beyond [a, b]."""
+    a, b = x[0], x[-1]
+    near = np.concatenate((x, np.nextafter(x, -np.inf), np.nextafter(x, np.inf), x[::7], x[::7]))
+    t = np.concatenate((near, rng.uniform(a - 1, b + 1, max(0, m - near.size))))
+    return np.sort(t[:m])
+
+
+@pytest.mark.parametrize(
+    "n, m",
+    [
+        (300, 3 * _piecewise_cubic._SUPER * _piecewise_cubic._SAMPLE + 17),  # several superblocks
+        (200_000, 70_000),  # many breakpoints per point (empty runs)
+        (10, 70_000),  # long runs: one superblock for all points
+    ],
+    ids=["superblocks", "dense-nodes", "long-runs"],
+)
+def test_sorted_evaluation_is_exact_across_superblocks(n, m, monkeypatch):
+    x = nonuniform(n, seed=n)
+    s = NaturalCubicSpline(x, np.sin(3 * x))
+    t = _tricky_sorted(x, m, np.random.default_rng(m))
+    calls = _spy_sorted(s, monkeypatch)
+    for nu in range(4):
+        assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
+    assert calls == [t.size] * 4
+
+
+def test_sorted_evaluation_short_last_superblock():
+    """The last superblock holds one window of 2 points with a node between them
+    (the halvings must not probe beyond its end)."""
+    x = np.linspace(0, 1, 3001)  # short runs, so superblocks are used
+    s = NaturalCubicSpline(x, np.sin(x))
+    m = _piecewise_cubic._SUPER * _piecewise_cubic._SAMPLE + 2
+    t = np.linspace(0, x[-2] - 1e-6, m)
+    t[-1] = 1.0  # the node x[-2] lies between t[-2] and t[-1]
+    assert np.array_equal(s(t), _by_piece(s, t))
+
+
+def test_sorted_evaluation_mixed_density_vector_values_and_units():
+    """Clustered nodes (dense and sparse superblocks), vector y, and data so extreme
+    that the table stays normalized (evaluation rescales)."""
+    rng = np.random.default_rng(7)
+    x = np.unique(np.concatenate((rng.uniform(0, 1, 30_000), rng.uniform(1, 100, 20))))
+    y = np.column_stack((np.sin(x), np.cos(x)))
+    m = 2 * _piecewise_cubic._SUPER * _piecewise_cubic._SAMPLE + 5
+    for sx, sy in [(1.0, 1.0), (1e-300, 1e300), (1e200, 1e-200)]:
+        s = NaturalCubicSpline(x * sx, y * sy)
+        assert (s._units is None) == (sx == 1.0)
+        t = np.sort(rng.uniform(-1, 101, m)) * sx
+        for nu in range(4):
+            assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
+
+
+def test_sorted_evaluation_periodic_and_clustered():
+    x = np.concatenate((np.linspace(0, 1, 50), 1 + 1e-9 * np.arange(1, 200), [2.0]))
+    y = np.cos(np.pi * x)
+    y[-1] = y[0]
+    m = _piecewise_cubic._SUPER * _piecewise_cubic._SAMPLE + 300
+    s = EndConditionSpline(x, y, bc="periodic")
+    t = np.sort(np.random.default_rng(2).uniform(-3, 5, m))
+    shuffled = np.random.default_rng(3).permutation(m)
+    assert np.array_equal(s(t)[shuffled], s(t[shuffled]))
+    n = NaturalCubicSpline(x, y)
+    n(t)
+    assert n._buckets is False  # the clustered nodes: samples located by searchsorted
+    assert np.array_equal(n(t), _by_piece(n, t))
+
+
+@st.composite
+def sorted_queries(draw):
+    x = np.unique(draw(st.lists(st.integers(-80, 80), min_size=2, max_size=40, unique=True))) / 8.0
+    pool = np.concatenate((x, np.nextafter(x, -np.inf), np.nextafter(x, np.inf), [x[0] - 1, x[-1] + 1]))
+    picks = draw(st.lists(st.one_of(st.sampled_from(list(pool)), st.floats(-12, 12)), min_size=9, max_size=300))
+    return x, np.sort(np.array(picks))
+
+
+@given(sorted_queries())
+@example((np.arange(5) / 2, np.append(np.linspace(0, 0.4, 17), 1.7)))  # nodes in a last superblock of 2 points
+def test_property_sorted_evaluation_is_exact_for_every_layout(xt):
+    """With windows of 8 points, superblocks of 2 windows and blocks of 8 points,
+    small arrays cross every boundary of the sorted path (ties, repeats, empty runs,
+    short last superblocks)."""
+    x, t = xt
+    s = NaturalCubicSpline(x, np.sin(x) + x)
+    from unittest import mock
+    with mock.patch.multiple(_piecewise_cubic, _SAMPLE=8, _SUPER=2, _CHUNK=8):
+        for nu in range(4):
+            assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
 
 
 # --- property tests ------------------------------------------------------------------------
