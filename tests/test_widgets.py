@@ -1094,6 +1094,27 @@ def test_layout_stays_fixed_after_savefig_under_the_course_style(interactive):
         np.testing.assert_allclose(ui.points_px(), px)
 
 
+def test_natural_drag_pulling_the_error_out_redraws_in_full_rarely():
+    """A drag that keeps growing f - S grows the lower panel at least twofold at a
+    time: two full redraws (~45 ms each) for eight mouse moves, not eight (the
+    browser's drag release waited for all of them), and none at the release."""
+    ui = natural_spline_ui(interactive=False)
+    x, y = pixel(ui, ui.points[1])
+    full_draws = []
+    cid = ui.canvas.mpl_connect("draw_event", lambda event: full_draws.append(1))
+    send(ui, "button_press", x, y)
+    for k in range(1, 9):
+        send(ui, "motion_notify", x, y + 30 * k / 8)
+        check_state(ui)
+    during = len(full_draws)
+    send(ui, "button_release", x, y + 30)
+    ui.canvas.mpl_disconnect(cid)
+    assert 1 <= during <= 2
+    assert len(full_draws) == during
+    lo, hi = ui.axes[1].get_ylim()
+    assert lo == -hi and np.abs(ui.state.error).max() <= hi  # the curve is inside
+
+
 def test_natural_drag_keeps_blitting_while_the_error_changes_sign():
     """The lower panel's limits are symmetric and only grow while a node is dragged:
     a drag up and down does not force a full redraw (~40 ms) per mouse move."""

@@ -196,7 +196,11 @@ class NaturalSplineUI(PointEditor):
     def _rescale_lower(self):
         """Symmetric limits [-L, L] for the lower axes (f - S, S', S'' swing around 0):
         grown when a curve leaves them, shrunk when the curves use less than a quarter
-        of them (not while a node is dragged, so that a drag keeps blitting)."""
+        of them (not while a node is dragged, so that a drag keeps blitting). While a
+        node is dragged they grow at least twofold and to at least a quarter of the
+        upper panel's height (f - S grows like the node's displacement, from nearly
+        0): a drag that keeps pulling a curve out redraws in full (~45 ms) once or
+        twice, not at every mouse move."""
         if not self.valid:
             return False
         shown = [getattr(self.state, k) for k in ("error", "d1", "d2") if self.controls[f"show_{k}"].value]
@@ -209,12 +213,18 @@ class NaturalSplineUI(PointEditor):
         top = max(float(np.abs(vals).max()), 1e-9)
         lo, hi = self.axes[1].get_ylim()
         limit = max(abs(lo), abs(hi))
-        grow = top > limit or lo != -hi
-        shrink = self._drag_index is None and top < 0.25 * limit
-        if grow or shrink:
-            self.axes[1].set_ylim(-1.15 * top, 1.15 * top)
-            return True
-        return False
+        dragging = self._drag_index is not None
+        if top > limit or lo != -hi:
+            new = 1.15 * top
+            if dragging and lo == -hi:  # room for the drag to go on pulling
+                y0, y1 = self.ax.get_ylim()
+                new = max(new, 2 * limit, 0.25 * (y1 - y0))
+        elif not dragging and top < 0.25 * limit:
+            new = 1.15 * top
+        else:
+            return False
+        self.axes[1].set_ylim(-new, new)
+        return True
 
     def _previous_data(self, s):
         """S with its tangent continuation (as shown) for the nodes before the last edit."""
