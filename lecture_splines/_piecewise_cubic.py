@@ -329,19 +329,21 @@ class PiecewiseCubic:
         (measured, random nodes)."""
         origin, units = self._origin, self._units
         local = None
+        s_buffer, g_buffer = np.empty(t.size), np.empty(out.shape)  # (no allocation per block)
         for j, k, lo, hi, step in self._steps(bounds):
             if local is None:
                 local = np.arange(step)
             piece = np.repeat(local[: k - j], runs[j:k])
             rows = slice(first + j, first + k)
             block = out[lo:hi]
-            s = origin[rows].take(piece, mode="wrap")
+            s = s_buffer[: hi - lo]
+            origin[rows].take(piece, out=s, mode="wrap")
             np.subtract(t[lo:hi], s, out=s)
             if units is not None:
                 np.ldexp(s, -units[0], out=s)
             if block.ndim > 1:
                 s = s[:, None]
-            gathered = np.empty_like(block)
+            gathered = g_buffer[: hi - lo]
             columns[-1][rows].take(piece, axis=0, out=block, mode="wrap")
             for col in columns[-2::-1]:  # Horner
                 block *= s
