@@ -24,7 +24,7 @@ venv: $(STAMP)
 # update check, larger text while a deck is presented), as the environment's defaults.
 LAB_OVERRIDES := $(VENV)/share/jupyter/lab/settings/overrides.json
 
-$(STAMP): pyproject.toml jupyterlab/overrides.json
+$(STAMP): pyproject.toml setup.py lecture_splines/_sorted_eval.c jupyterlab/overrides.json
 	@if [ "$(USE_UV)" = 1 ]; then \
 	  [ -x $(BIN)/python ] || uv venv --python $(PYTHON) $(VENV); \
 	  VIRTUAL_ENV=$(CURDIR)/$(VENV) uv pip install -e '.[dev]'; \

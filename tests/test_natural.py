@@ -1,5 +1,9 @@
 """NaturalCubicSpline against scipy, the SymPy derivation, `splines`, and its own
 invariants (interpolation, C2, natural ends, tangent continuation, O(h^4))."""
+import contextlib
+import os
+from unittest import mock
+
 import numpy as np
 import pytest
 import splines
@@ -358,13 +362,31 @@ def test_clustered_nodes_fall_back_to_searchsorted_and_stay_exact():
     assert s._buckets is False
 
 
-def test_sorted_and_unsorted_evaluation_agree_bit_for_bit():
+def sorted_path(name):
+    """Evaluate sorted points by the compiled module ("compiled"; skipped where it is
+    not built, a failure in CI) or by the numpy path ("numpy")."""
+    if name == "numpy":
+        return mock.patch.object(_piecewise_cubic, "_native", None)
+    if _piecewise_cubic._native is None:
+        message = "lecture_splines._sorted_eval is not built (no C compiler at install time?)"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
+    return contextlib.nullcontext()
+
+
+PATHS = pytest.mark.parametrize("path", ["compiled", "numpy"])
+
+
+@PATHS
+def test_sorted_and_unsorted_evaluation_agree_bit_for_bit(path):
     x = nonuniform(300, seed=4)
     s = NaturalCubicSpline(x, np.sin(x))
     t = np.sort(RNG.uniform(x[0] - 2, x[-1] + 2, 3 * _piecewise_cubic._CHUNK + 17))
     shuffled = RNG.permutation(t.size)
-    for nu in range(4):
-        assert np.array_equal(s(t, nu)[shuffled], s(t[shuffled], nu))
+    with sorted_path(path):
+        for nu in range(4):
+            assert np.array_equal(s(t, nu)[shuffled], s(t[shuffled], nu))
     ref = CubicSpline(x, np.sin(x), bc_type="natural")
     inside = (t >= x[0]) & (t <= x[-1])
     assert np.allclose(s(t)[inside], ref(t[inside]), rtol=1e-12, atol=1e-12)
@@ -415,17 +437,20 @@ def _tricky_sorted(x, m, rng):
     ],
     ids=["superblocks", "dense-nodes", "long-runs"],
 )
-def test_sorted_evaluation_is_exact_across_superblocks(n, m, monkeypatch):
+@PATHS
+def test_sorted_evaluation_is_exact_across_superblocks(n, m, path, monkeypatch):
     x = nonuniform(n, seed=n)
     s = NaturalCubicSpline(x, np.sin(3 * x))
     t = _tricky_sorted(x, m, np.random.default_rng(m))
     calls = _spy_sorted(s, monkeypatch)
-    for nu in range(4):
-        assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
+    with sorted_path(path):
+        for nu in range(4):
+            assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
     assert calls == [t.size] * 4
 
 
-def test_sorted_evaluation_short_last_superblock():
+@PATHS
+def test_sorted_evaluation_short_last_superblock(path):
     """The last superblock holds one window of 2 points with a node between them
     (the halvings must not probe beyond its end)."""
     x = np.linspace(0, 1, 3001)  # short runs, so superblocks are used
@@ -433,10 +458,12 @@ def test_sorted_evaluation_short_last_superblock():
     m = _piecewise_cubic._SUPER * _piecewise_cubic._SAMPLE + 2
     t = np.linspace(0, x[-2] - 1e-6, m)
     t[-1] = 1.0  # the node x[-2] lies between t[-2] and t[-1]
-    assert np.array_equal(s(t), _by_piece(s, t))
+    with sorted_path(path):
+        assert np.array_equal(s(t), _by_piece(s, t))
 
 
-def test_sorted_evaluation_mixed_density_vector_values_and_units():
+@PATHS
+def test_sorted_evaluation_mixed_density_vector_values_and_units(path):
     """Clustered nodes (dense and sparse superblocks), vector y, and data so extreme
     that the table stays normalized (evaluation rescales)."""
     rng = np.random.default_rng(7)
@@ -447,11 +474,13 @@ def test_sorted_evaluation_mixed_density_vector_values_and_units():
         s = NaturalCubicSpline(x * sx, y * sy)
         assert (s._units is None) == (sx == 1.0)
         t = np.sort(rng.uniform(-1, 101, m)) * sx
-        for nu in range(4):
-            assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
+        with sorted_path(path):
+            for nu in range(4):
+                assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
 
 
-def test_sorted_evaluation_periodic_and_clustered():
+@PATHS
+def test_sorted_evaluation_periodic_and_clustered(path):
     x = np.concatenate((np.linspace(0, 1, 50), 1 + 1e-9 * np.arange(1, 200), [2.0]))
     y = np.cos(np.pi * x)
     y[-1] = y[0]
@@ -459,11 +488,36 @@ def test_sorted_evaluation_periodic_and_clustered():
     s = EndConditionSpline(x, y, bc="periodic")
     t = np.sort(np.random.default_rng(2).uniform(-3, 5, m))
     shuffled = np.random.default_rng(3).permutation(m)
-    assert np.array_equal(s(t)[shuffled], s(t[shuffled]))
     n = NaturalCubicSpline(x, y)
-    n(t)
-    assert n._buckets is False  # the clustered nodes: samples located by searchsorted
-    assert np.array_equal(n(t), _by_piece(n, t))
+    with sorted_path(path):
+        assert np.array_equal(s(t)[shuffled], s(t[shuffled]))
+        assert np.array_equal(n(t), _by_piece(n, t))
+    n(t[shuffled])
+    assert n._buckets is False  # the clustered nodes: located by searchsorted
+
+
+def test_compiled_evaluator_checks_its_arrays():
+    """The compiled module refuses arrays of inconsistent sizes (never reads or
+    writes past them): a ValueError, not a crash."""
+    native = _piecewise_cubic._native
+    if native is None:
+        sorted_path("compiled")  # skips (or fails in CI)
+    breaks, origin = np.array([0.0, 1.0]), np.zeros(3)
+    coef = np.zeros(4 * 3)
+    t, out = np.linspace(0, 1, 5), np.empty(5)
+    native.evaluate_sorted(t, out, breaks, origin, coef, 0, 4, 1, 0)  # consistent: fine
+    bad = [
+        (t, np.empty(4), breaks, origin, coef, 0, 4, 1, 0),  # out too short
+        (t, out, breaks, np.zeros(2), coef, 0, 4, 1, 0),  # origin too short
+        (t, out, breaks, origin, coef[:-1], 0, 4, 1, 0),  # coefficients too short
+        (t, out, breaks, origin, coef, 3, 4, 1, 0),  # first piece beyond the table
+        (t, out, breaks, origin, coef, 0, 4, 2, 0),  # width 2 needs twice the values
+    ]
+    for args in bad:
+        with pytest.raises(ValueError, match="inconsistent array sizes"):
+            native.evaluate_sorted(*args)
+    with pytest.raises(TypeError):
+        native.evaluate_sorted(t, t.copy(), breaks, origin, coef.astype(np.float32).tobytes(), 0)
 
 
 @st.composite
@@ -474,16 +528,16 @@ def sorted_queries(draw):
     return x, np.sort(np.array(picks))
 
 
-@given(sorted_queries())
-@example((np.arange(5) / 2, np.append(np.linspace(0, 0.4, 17), 1.7)))  # nodes in a last superblock of 2 points
-def test_property_sorted_evaluation_is_exact_for_every_layout(xt):
+@PATHS
+@given(xt=sorted_queries())
+@example(xt=(np.arange(5) / 2, np.append(np.linspace(0, 0.4, 17), 1.7)))  # nodes in a last superblock of 2 points
+def test_property_sorted_evaluation_is_exact_for_every_layout(path, xt):
     """With windows of 8 points, superblocks of 2 windows and blocks of 8 points,
     small arrays cross every boundary of the sorted path (ties, repeats, empty runs,
     short last superblocks)."""
     x, t = xt
     s = NaturalCubicSpline(x, np.sin(x) + x)
-    from unittest import mock
-    with mock.patch.multiple(_piecewise_cubic, _SAMPLE=8, _SUPER=2, _CHUNK=8):
+    with sorted_path(path), mock.patch.multiple(_piecewise_cubic, _SAMPLE=8, _SUPER=2, _CHUNK=8):
         for nu in range(4):
             assert np.array_equal(s(t, nu), _by_piece(s, t, nu))
 
