@@ -71,20 +71,20 @@ test-fast: $(STAMP)
 # (nbgrader), then re-execute every notebook from a fresh kernel and store its outputs
 # (widget state not stored, so diffs stay small).
 notebooks: $(STAMP)
-	$(BIN)/python -m lecture_splines._notebook_i18n build
-	$(BIN)/python -m lecture_splines.exercises.course
-	$(BIN)/python -m lecture_splines._execute_notebooks notebooks/0*.ipynb notebooks/pl/0*.ipynb
+	$(BIN)/python -m lecture_splines.teaching.notebook_i18n build
+	$(BIN)/python -m lecture_splines.teaching.course
+	$(BIN)/python -m lecture_splines.teaching.execute_notebooks notebooks/0*.ipynb notebooks/pl/0*.ipynb
 
 # The message catalogues (lecture_splines/locale): collect the strings the code uses,
 # merge them into the .po files, compile the .mo files. Translate the new entries, rerun.
 catalog: $(STAMP)
-	$(BIN)/python -m lecture_splines._catalog
+	$(BIN)/python -m lecture_splines.teaching.catalog
 
 # A PDF handout of each topic notebook (01-06) from its stored outputs, in handouts/
 # (English) and handouts/pl/ (Polish)
 # (headless Chromium prints nbconvert's HTML; MathJax from jupyter-server-mathjax).
 handouts: $(STAMP)
-	$(BIN)/python -m lecture_splines._handouts --out handouts
+	$(BIN)/python -m lecture_splines.teaching.handouts --out handouts
 
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks
@@ -99,8 +99,8 @@ exercises: $(STAMP)
 # Regenerate notebooks/exercises and notebooks/solutions from assignments/source (nbgrader),
 # and the Polish ones (notebooks/pl/...) from assignments/pl/source.
 assignments: $(STAMP)
-	$(BIN)/python -m lecture_splines._notebook_i18n build assignments
-	$(BIN)/python -m lecture_splines.exercises.course
+	$(BIN)/python -m lecture_splines.teaching.notebook_i18n build assignments
+	$(BIN)/python -m lecture_splines.teaching.course
 
 # Grade SUBMISSIONS=DIR (<student_id>/<assignment>/<notebook>.ipynb) on JOBS cores:
 # DIR/grades.csv and DIR/feedback/. No JupyterHub, no network.
@@ -108,7 +108,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 # EDITION=pl: the Polish edition was handed out (Polish feedback).
 grade: $(STAMP)
 	@[ -n "$(SUBMISSIONS)" ] || { echo "usage: make grade SUBMISSIONS=DIR [JOBS=N] [EDITION=pl]"; exit 2; }
-	$(BIN)/python -m lecture_splines.exercises.grade "$(SUBMISSIONS)" --jobs $(JOBS) --language $(EDITION)
+	$(BIN)/python -m lecture_splines.teaching.grade "$(SUBMISSIONS)" --jobs $(JOBS) --language $(EDITION)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

@@ -30,7 +30,7 @@ NOTEBOOK = f"{ASSIGNMENT}_exercises.ipynb"
 
 
 def _class(root: Path, n: int) -> Path:
-    from lecture_splines.exercises import course
+    from lecture_splines.teaching import course
 
     src = nbformat.read(course.SOURCE / ASSIGNMENT / NOTEBOOK, 4)
     sol = {c.metadata["nbgrader"]["grade_id"]: course.solution_notebook(
@@ -59,7 +59,7 @@ def _nbclient_seconds(path: Path) -> float:
 
 
 def run():
-    from lecture_splines.exercises.grade import grade_class
+    from lecture_splines.teaching.grade import grade_class
 
     n = int(os.environ.get("BENCH_GRADING_STUDENTS", "4"))
     repeat = int(os.environ.get("BENCH_GRADING_REPEAT", "2"))

@@ -24,7 +24,7 @@ for.
 'nodes'
 
 Maintaining the catalogue (Babel, a dev dependency): ``python -m
-lecture_splines._catalog`` (``make catalog``) collects the strings the package and the
+lecture_splines.teaching.catalog`` (``make catalog``) collects the strings the package and the
 English notebooks use, merges them into the ``.po`` file and compiles the ``.mo``;
 ``tests/test_i18n.py`` fails when a used string has no translation.
 """

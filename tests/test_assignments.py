@@ -8,7 +8,7 @@ cells, sources or metadata; outputs are compared by nbval.
 """
 import nbformat
 
-from lecture_splines.exercises import course
+from lecture_splines.teaching import course
 
 
 def test_committed_copies_are_generated_from_the_source():

@@ -1,4 +1,4 @@
-"""Grading a made-up class with nbgrader (lecture_splines.exercises.grade).
+"""Grading a made-up class with nbgrader (lecture_splines.teaching.grade).
 
 One grading run (module fixture, two parallel shards, 10 s per cell) of six
 submissions of assignment 01: all correct, untouched, partly right, one that raises,
@@ -18,8 +18,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from lecture_splines.exercises import course
-from lecture_splines.exercises.grade import CSV_COLUMNS, find_submissions, grade_class
+from lecture_splines.teaching import course
+from lecture_splines.teaching.grade import CSV_COLUMNS, find_submissions, grade_class
 
 pytest.importorskip("nbgrader")
 

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
-from lecture_splines import _handouts
+from lecture_splines.teaching import handouts as _handouts
 
 NOTEBOOKS = sorted(_handouts.NOTEBOOKS.glob(_handouts.TOPIC_GLOB))
 PL_NOTEBOOKS = sorted(_handouts.PL_NOTEBOOKS.glob(_handouts.TOPIC_GLOB))

@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 
 import lecture_splines
-from lecture_splines import _catalog, i18n, set_language, tr
+from lecture_splines import i18n, set_language, tr
+from lecture_splines.teaching import catalog as _catalog
 
 ROOT = Path(__file__).resolve().parents[1]
 

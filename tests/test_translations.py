@@ -13,8 +13,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from lecture_splines import _notebook_i18n as ni
-from lecture_splines.exercises import course
+from lecture_splines.teaching import notebook_i18n as ni
+from lecture_splines.teaching import course
 
 ROOT = Path(__file__).resolve().parents[1]
 POLISH = set("ąćęłńóśźżĄĆĘŁŃÓŚŹŻ")

@@ -29,7 +29,7 @@ In every code cell ``set_language("en")`` becomes ``set_language("pl")``: the on
 in which the two languages' code differs. Cell ids, metadata (slides, nbgrader) and
 attachments are the English cell's.
 
-``python -m lecture_splines._notebook_i18n``:
+``python -m lecture_splines.teaching.notebook_i18n``:
 
 - ``sync``: add a block marked ``TODO`` (with the English text) for every cell
   that has none, and list the blocks whose English changed;
@@ -53,7 +53,7 @@ import nbformat
 
 __all__ = ["Block", "build", "fingerprint", "pairs", "parse", "problems", "sync"]
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 LANGUAGE = "pl"
 TRANSLATIONS = ROOT / "translations" / LANGUAGE
 EN_LINE = 'set_language("en")'
@@ -226,7 +226,7 @@ def sync(root: Path = ROOT) -> list[str]:
         en = nbformat.read(en_path, as_version=4)
         header, blocks = parse(tr_path) if tr_path.exists() else (
             f"Polish translation of {en_path.relative_to(root).as_posix()}\n"
-            "(format: lecture_splines/_notebook_i18n.py)", [])
+            "(format: lecture_splines/teaching/notebook_i18n.py)", [])
         by_id = {b.id: b for b in blocks}
         out = []
         for cell in en.cells:
@@ -275,7 +275,7 @@ def problems(root: Path = ROOT) -> list[str]:
             out.append(f"{en_path.relative_to(root)}: no code cell calls {EN_LINE} "
                        "(the line that chooses the language)")
         if not tr_path.exists():
-            out.append(f"{rel}: missing (python -m lecture_splines._notebook_i18n sync)")
+            out.append(f"{rel}: missing (python -m lecture_splines.teaching.notebook_i18n sync)")
             continue
         _, blocks = parse(tr_path)
         cells = {c.get("id"): c for c in en.cells}
@@ -297,7 +297,7 @@ def problems(root: Path = ROOT) -> list[str]:
             elif b.en != fingerprint(cell.source):
                 out.append(f"{where}: the English cell changed since it was translated "
                            f"(fingerprint {b.en}, now {fingerprint(cell.source)}); update "
-                           "the Polish, then `python -m lecture_splines._notebook_i18n "
+                           "the Polish, then `python -m lecture_splines.teaching.notebook_i18n "
                            f"stamp {rel} {b.id}`")
             if not b.text.strip():
                 out.append(f"{where}: empty")
@@ -310,7 +310,7 @@ def problems(root: Path = ROOT) -> list[str]:
                 continue
             if cell.cell_type == "markdown":
                 out.append(f"{rel}: cell {cid} (markdown) has no translation "
-                           "(python -m lecture_splines._notebook_i18n sync)")
+                           "(python -m lecture_splines.teaching.notebook_i18n sync)")
             elif cell.cell_type == "code" and needs_block(cell):
                 out.append(f"{rel}: cell {cid} (code) has comments and no translation")
         if not pl_path.exists():

@@ -1,6 +1,6 @@
 """Grade a whole class with nbgrader, in parallel, without JupyterHub or network.
 
-``python -m lecture_splines.exercises.grade SUBMISSIONS [--jobs N] [--timeout S]``
+``python -m lecture_splines.teaching.grade SUBMISSIONS [--jobs N] [--timeout S]``
 (``make grade SUBMISSIONS=DIR JOBS=N``). ``SUBMISSIONS`` holds
 ``<student_id>/<assignment>/<notebook>.ipynb`` (nbgrader's ``submitted/`` layout, as an
 LMS export or JupyterHub's collection gives it). The result:
@@ -236,7 +236,7 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
                        OPENBLAS_NUM_THREADS="1", LECTURE_SPLINES_LANG=language)
             per = budget_per_notebook if budget_per_notebook is not None else 120 + 4 * timeout
             budget = len(shard) * per  # a stuck kernel: its cells time out in turn
-            cmd = [sys.executable, "-m", "lecture_splines.exercises.grade", "--shard",
+            cmd = [sys.executable, "-m", "lecture_splines.teaching.grade", "--shard",
                    str(root), "--timeout", str(timeout)]
             out = open(root / "log.txt", "w")
             p = subprocess.Popen(cmd, cwd=root, env=env, stdout=out, stderr=subprocess.STDOUT,
@@ -304,7 +304,7 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="python -m lecture_splines.exercises.grade",
+    ap = argparse.ArgumentParser(prog="python -m lecture_splines.teaching.grade",
                                  description="Grade <student_id>/<assignment>/<notebook>.ipynb "
                                              "submissions with nbgrader, in parallel.")
     ap.add_argument("submissions", nargs="?")

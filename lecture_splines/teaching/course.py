@@ -8,7 +8,7 @@ Layout (nbgrader's)::
 
 The Polish edition is a second course of the same shape: its source
 ``assignments/pl/source`` is made from the English one and its translation
-(:mod:`lecture_splines._notebook_i18n`); its copies go to ``notebooks/pl/exercises``
+(:mod:`lecture_splines.teaching.notebook_i18n`); its copies go to ``notebooks/pl/exercises``
 and ``notebooks/pl/solutions``, with Polish answer stubs. A source notebook's
 language is its metadata ``lecture_splines.language`` (English without it).
 
@@ -21,7 +21,7 @@ toolbar writes). The student copy is made by nbgrader's own ``generate_assignmen
 removed. Both are then executed from a fresh kernel so their stored outputs are
 what the code prints now.
 
-``python -m lecture_splines.exercises.course`` (``make assignments``) regenerates both
+``python -m lecture_splines.teaching.course`` (``make assignments``) regenerates both
 folders; :func:`differences` (used by a test) lists where committed copies differ
 from what the source generates.
 """
@@ -222,7 +222,7 @@ def generate(source: Path = SOURCE, exercises: Path = EXERCISES, solutions: Path
         nbformat.write(nb, dest)
         written.append(dest)
     if execute:
-        from .._execute_notebooks import execute as run
+        from .execute_notebooks import execute as run
 
         for path in written:
             run(path)

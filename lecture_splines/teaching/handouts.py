@@ -1,6 +1,6 @@
 """PDF handouts of the topic notebooks, from their stored outputs (``make handouts``).
 
-``python -m lecture_splines._handouts [--out handouts] [NOTEBOOK ...]`` writes
+``python -m lecture_splines.teaching.handouts [--out handouts] [NOTEBOOK ...]`` writes
 ``handouts/NN_name.pdf`` for each notebook; by default both languages: the English
 topic notebooks (``notebooks/0[1-6]_*.ipynb``) to ``handouts/``, the Polish ones
 (``notebooks/pl/0[1-6]_*.ipynb``) to ``handouts/pl/``.
@@ -38,7 +38,7 @@ from pathlib import Path
 
 import nbformat
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS = ROOT / "notebooks"
 PL_NOTEBOOKS = NOTEBOOKS / "pl"
 TOPIC_GLOB = "0[1-6]_*.ipynb"

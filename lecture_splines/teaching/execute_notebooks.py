@@ -1,6 +1,6 @@
 """Re-execute notebooks from a fresh kernel and store their outputs.
 
-``python -m lecture_splines._execute_notebooks [PATH ...]`` (``make notebooks``).
+``python -m lecture_splines.teaching.execute_notebooks [PATH ...]`` (``make notebooks``).
 Widget state is not stored (new model ids on every run would make noisy diffs);
 cells tagged ``raises-exception`` may raise. Each notebook runs in its own folder,
 with PYTHONHASHSEED fixed by the Makefile, so outputs are reproducible.

@@ -1,7 +1,7 @@
 """The message catalogues: collect the strings in use, merge them into the ``.po``
 files, compile the ``.mo`` files (Babel).
 
-``python -m lecture_splines._catalog`` (``make catalog``) does all three:
+``python -m lecture_splines.teaching.catalog`` (``make catalog``) does all three:
 
 1. **extract** every string passed to ``_``, ``N_``, ``gettext``, ``ngettext``,
    ``pgettext``, ``NP_`` or ``tr`` in the package's modules and in the code cells of the English notebooks
@@ -26,12 +26,12 @@ from pathlib import Path
 
 import nbformat
 
-from .i18n import DOMAIN, LANGUAGES, LOCALE_DIR
+from ..i18n import DOMAIN, LANGUAGES, LOCALE_DIR
 
 __all__ = ["KEYWORDS", "compile_catalogues", "extract", "problems", "update"]
 
-ROOT = Path(__file__).resolve().parents[1]
-PACKAGE = Path(__file__).resolve().parent
+ROOT = Path(__file__).resolve().parents[2]
+PACKAGE = Path(__file__).resolve().parents[1]
 #: gettext keywords: function name -> argument indices of the messages
 #: the header dates of a new catalogue (fixed: no diff on every run)
 _EPOCH = datetime.datetime(2026, 12, 15, tzinfo=datetime.timezone.utc)
@@ -117,7 +117,7 @@ def update(languages=LANGUAGES[1:]) -> list[Path]:
                               revision_date=_EPOCH, last_translator="lecture-splines",
                               language_team=f"{language} (lecture-splines)",
                               header_comment=f"# {language} messages of lecture-splines "
-                                             "(python -m lecture_splines._catalog).")
+                                             "(python -m lecture_splines.teaching.catalog).")
         catalog.update(template, update_header_comment=False, update_creation_date=False)
         path.parent.mkdir(parents=True, exist_ok=True)
         with open(path, "wb") as fh:
@@ -237,7 +237,7 @@ def main(argv: list[str]) -> int:
         print(f"wrote {path.relative_to(ROOT)}")
     untranslated = [p for p in problems() if "no translation" in p or "fuzzy" in p]
     if untranslated:
-        print(f"{len(untranslated)} strings to translate; `python -m lecture_splines._catalog "
+        print(f"{len(untranslated)} strings to translate; `python -m lecture_splines.teaching.catalog "
               "--check` lists them")
     return 0
 
