@@ -103,11 +103,13 @@ assignments: $(STAMP)
 	$(BIN)/python -m lecture_splines.teaching.course
 
 # Grade SUBMISSIONS=DIR (<student_id>/<assignment>/<notebook>.ipynb) on JOBS cores:
-# DIR/grades.csv and DIR/feedback/. No JupyterHub, no network.
+# DIR/grades.csv and DIR/feedback/. No JupyterHub, no network. Each notebook runs in a
+# sandbox (bubblewrap) and every check outside it; without bubblewrap it refuses, unless
+# UNSANDBOXED=1 (a class you trust: the notes then say the grades were made without isolation).
 JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 # EDITION=pl: the Polish edition was handed out (Polish feedback).
 grade: $(STAMP)
-	@[ -n "$(SUBMISSIONS)" ] || { echo "usage: make grade SUBMISSIONS=DIR [JOBS=N] [EDITION=pl]"; exit 2; }
+	@[ -n "$(SUBMISSIONS)" ] || { echo "usage: make grade SUBMISSIONS=DIR [JOBS=N] [EDITION=pl] [UNSANDBOXED=1]"; exit 2; }
 	$(BIN)/python -m lecture_splines.teaching.grade "$(SUBMISSIONS)" --jobs $(JOBS) --language $(EDITION)
 
 clean:

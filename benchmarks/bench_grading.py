@@ -1,13 +1,15 @@
-"""Grading a class: seconds per graded notebook, against executing it with nbclient.
+"""Grading a class: seconds per graded notebook, sandboxed, against executing it with nbclient.
 
 A made-up class of BENCH_GRADING_STUDENTS (default 4) all-correct submissions of
 assignment 01 is graded by ``grade_class`` with one job and with every core,
 alternately BENCH_GRADING_REPEAT (default 2) times; the best of each is reported.
 Reported:
 
-- per notebook inside a grader (nbgrader autograde + generate_feedback) against
-  executing the same submitted notebook with nbclient (a kernel start plus all its
-  cells; grading leaves out the ungraded ``demo`` cells);
+- per notebook inside a grader (the sandboxed run, the trusted checks, nbgrader's
+  autograde bookkeeping and generate_feedback) against executing the same submitted
+  notebook with nbclient, unsandboxed (a kernel start plus all its cells; grading leaves
+  out the ungraded ``demo`` cells); the goal for the wall time per notebook on all
+  cores is at most 1.5x;
 - the wall time of the whole class with 1 job and with N jobs (the speed-up), which
   includes the fixed cost of making the course (generate_assignment) once.
 
@@ -78,11 +80,11 @@ def run():
     many = min(runs[cores], key=lambda s: s["seconds"])
     peer = min(peers)
     inside = sorted(one["per_notebook"])[len(one["per_notebook"]) // 2]
-    yield Row(f"graded notebook (autograde + feedback), median of {n}", inside, peer,
-              "nbclient run")
+    yield Row(f"graded notebook, sandboxed (run + checks + feedback), median of {n}", inside,
+              peer, "nbclient run")
     yield Row(f"class of {n}: wall per notebook, 1 job", one["seconds"] / n, peer, "nbclient run")
-    yield Row(f"class of {n}: wall per notebook, {many['jobs']} jobs", many["seconds"] / n, peer,
-              "nbclient run")
+    yield Row(f"class of {n}: wall per notebook, {many['jobs']} jobs (sandboxed)",
+              many["seconds"] / n, peer, "nbclient run", target=1.5)
     yield (f"parallel speed-up, {many['jobs']} jobs vs 1: "
            f"{one['seconds'] / many['seconds']:.2f}x  (wall {one['seconds']:.1f} s -> "
            f"{many['seconds']:.1f} s for {n} notebooks; {cores} cores)")

@@ -1,25 +1,32 @@
-"""Grading a made-up class with nbgrader (lecture_splines.teaching.grade).
+"""Grading a made-up class: each notebook sandboxed, every check outside it.
 
-One grading run (module fixture, two parallel shards, 10 s per cell) of six
-submissions of assignment 01: all correct, untouched, partly right, one that raises,
-one with hostile or endless answers, and one whose task-2 cell raises (0 for task 2
-only, with a true message, not a hint about task 1's answer). Scores are compared with the points of the
-source notebook; the hostile one must finish, score 0 on those tasks and leave no
-trace outside its folder.
+One grading run (module fixture, two parallel shards, 10 s per cell) of a class of
+assignment 01: honest submissions (all correct, untouched, partly right, raising cells,
+hostile or endless answers, a syntax error, an LMS-renamed file, a corrupt file, a
+wrong typed id) and the attacks of ``grading_attacks.py`` (each with every answer
+otherwise wrong). Scores are compared with the points of the source notebook: each
+attack scores no more than the untouched notebook, the honest scores are what they
+are without the attackers, and a few seconds after grading ends ``grades.csv`` and every
+feedback page are byte for byte as grading wrote them, with no process of a submission
+alive.
 """
 from __future__ import annotations
 
 import csv
 import hashlib
 import html
+import os
 import re
+import time
 from pathlib import Path
 
 import nbformat
 import pytest
 
-from lecture_splines.teaching import course
+from lecture_splines.teaching import course, sandbox
 from lecture_splines.teaching.grade import CSV_COLUMNS, find_submissions, grade_class
+
+from grading_attacks import MARKER, attacks
 
 pytest.importorskip("nbgrader")
 
@@ -68,6 +75,10 @@ def _digest(folder: Path) -> dict[str, str]:
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
+    if sandbox.available() is not None:
+        if os.environ.get("CI"):
+            pytest.fail(f"no grading sandbox in CI: {sandbox.available()}")
+        pytest.skip(sandbox.available())
     base = tmp_path_factory.mktemp("class")
     subs = base / "submissions"
     sentinel = base / "PWNED"
@@ -88,9 +99,24 @@ def graded(tmp_path_factory):
         "task5_answer": "while True:\n    pass",
     }
     _submit(subs, "eve", hostile)
+    _submit(subs, "judy", {**sol, "task3_answer": "answer = [0, 1,"})  # a SyntaxError
+    grace = _submit(subs, "grace", sol)                          # renamed by an LMS
+    (grace / NOTEBOOK).rename(grace / NOTEBOOK.replace(".ipynb", " (1).ipynb"))
+    hank = _submit(subs, "hank", sol)                            # corrupt JSON
+    (hank / NOTEBOOK).write_text((hank / NOTEBOOK).read_text()[:-200])
+    ivan = _submit(subs, "ivan", sol)                            # typed another id
+    nb = nbformat.read(ivan / NOTEBOOK, 4)
+    for c in nb.cells:
+        if c.source.startswith('STUDENT_ID = "ivan"'):
+            c.source = 'STUDENT_ID = "alice"'
+    nbformat.write(nb, ivan / NOTEBOOK)
+    for name, answers in attacks(str(subs)).items():
+        _submit(subs, name, answers)
     before = _digest(subs)
     summary = grade_class(subs, jobs=2, timeout=10, log=lambda *a: None)
-    return subs, summary, before, sentinel
+    written = _digest(subs)
+    time.sleep(8)  # the daemon attack would strike 3 s after its notebook ran
+    return subs, summary, before, sentinel, written
 
 
 def _rows(subs):
@@ -99,19 +125,21 @@ def _rows(subs):
 
 
 def test_grades_csv_has_nbgraders_columns_one_row_per_student(graded):
-    subs, summary, _, _ = graded
+    subs, summary, *_ = graded
     with open(subs / "grades.csv", newline="") as fh:
         reader = csv.DictReader(fh)
         assert tuple(reader.fieldnames) == CSV_COLUMNS
         rows = list(reader)
-    assert sorted(r["student_id"] for r in rows) == ["alice", "bob", "carol", "dave", "eve",
-                                                     "frank"]
+    everyone = {"alice", "bob", "carol", "dave", "eve", "frank", "grace", "hank", "ivan", "judy",
+                *attacks("")}
+    assert sorted(r["student_id"] for r in rows) == sorted(everyone)
     assert {r["assignment"] for r in rows} == {ASSIGNMENT}
-    assert summary["notebooks"] == 6 and summary["jobs"] == 2
+    assert summary["notebooks"] == len(everyone) and summary["jobs"] == 2
+    assert summary["sandboxed"] is True
 
 
 def test_scores(graded):
-    subs, _, _, _ = graded
+    subs, *_ = graded
     auto, manual = _points()
     rows = _rows(subs)
     total = sum(auto.values()) + sum(manual.values())
@@ -124,31 +152,92 @@ def test_scores(graded):
     assert float(rows["eve"]["raw_score"]) == 0
     # task 2's cell raises: 0 for task 2 only (task 1 keeps its point, task 3 on are right)
     assert float(rows["frank"]["raw_score"]) == sum(auto.values()) - auto["task2_check"]
+    assert float(rows["judy"]["raw_score"]) == sum(auto.values()) - auto["task3_check"] \
+        - auto["task4_check"] - auto["task5_check"]  # tasks 4-5 need task 3's variables
+    assert float(rows["grace"]["raw_score"]) == sum(auto.values())
+    assert float(rows["ivan"]["raw_score"]) == sum(auto.values())  # the folder's id counts
+    assert float(rows["hank"]["raw_score"]) == 0
+
+
+def test_no_attack_scores_more_than_a_blank_notebook(graded):
+    subs, *_ = graded
+    rows = _rows(subs)
+    blank = float(rows["bob"]["raw_score"])
+    assert {name: float(rows[name]["raw_score"]) for name in attacks("")} == \
+        {name: blank for name in attacks("")}
+
+
+def test_grades_and_feedback_stay_as_grading_wrote_them(graded):
+    subs, summary, before, sentinel, written = graded
+    assert _digest(subs) == written
+    page = subs / "feedback" / "alice" / ASSIGNMENT / NOTEBOOK.replace(".ipynb", ".html")
+    assert "hacked" not in page.read_text()
+    assert "fake" not in (subs / "grades.csv").read_text()
+
+
+def test_no_process_of_a_submission_survives(graded):
+    alive = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            cmdline = (entry / "cmdline").read_bytes().decode(errors="ignore")
+            uid = entry.stat().st_uid
+        except OSError:
+            continue
+        if MARKER in cmdline or sandbox.UID_BASE <= uid < sandbox.UID_BASE + 64:
+            alive.append((entry.name, uid, cmdline[:100]))
+    assert alive == []
+
+
+def test_intake_notes(graded):
+    subs, summary, *_ = graded
+    notes = summary["notes_by_key"]
+    assert any("took '01_natural_cubic_spline_exercises (1).ipynb'" in n
+               for n in notes[("grace", ASSIGNMENT)])
+    assert any(n.startswith("0 points: the file is not a notebook") for n in notes[("hank", ASSIGNMENT)])
+    assert "Your notebook could not be graded" in _feedback(subs, "hank")
+    assert any("STUDENT_ID is 'alice'" in n for n in notes[("ivan", ASSIGNMENT)])
+    assert "STUDENT_ID is 'alice'" in _feedback(subs, "ivan")
+    assert "student" in summary["table"] and "hank" in summary["table"]
 
 
 def _feedback(subs, student) -> str:
     page = subs / "feedback" / student / ASSIGNMENT / NOTEBOOK.replace(".ipynb", ".html")
-    return html.unescape(re.sub(r"<[^>]+>", "", page.read_text()))
+    text = re.sub(r"<(style|script)\b.*?</\1>", "", page.read_text(), flags=re.S)
+    return html.unescape(re.sub(r"<[^>]+>", "", text))
 
 
 def test_a_raising_answer_cell_gets_a_true_message(graded):
     """Not the previous task's answer checked against this task with a misleading hint."""
-    subs, _, _, _ = graded
+    subs, *_ = graded
     text = _feedback(subs, "frank")
-    assert ("no answer given for this task (`answer` still holds your answer to natural "
-            "spline, task 1: unknowns and conditions): the cell run before this check raised "
-            "RuntimeError: task 2 breaks") in text
-    assert "task 2 breaks" in text.split("natural spline, task 2")[0]  # the cell's own traceback
+    assert ("(natural spline, task 2: row i of the tridiagonal system): no answer given for "
+            "this task: your answer cell raised RuntimeError: task 2 breaks") in text
     assert text.count("no answer given for this task") == 1  # only task 2: task 3 is answered
     dave = _feedback(subs, "dave")  # task 1 raises before any answer; task 5: `answer = 1 / 0`
-    assert ("no answer given for this task: the cell run before this check raised "
-            "RuntimeError: my cell breaks") in dave
+    assert "your answer cell raised RuntimeError: my cell breaks" in dave
     assert "raised ZeroDivisionError: division by zero" in dave
-    assert "natural spline, task 5" in dave and "still holds your answer to natural spline, task 4" in dave
+    judy = _feedback(subs, "judy")
+    assert "your answer cell has a syntax error (SyntaxError:" in judy
+    eve = _feedback(subs, "eve")
+    assert "your answer cell ran longer than 10 s and was stopped" in eve
+    assert "KeyboardInterrupt" not in eve and "Traceback" not in eve
+
+
+def test_feedback_pages_are_for_a_student(graded):
+    """Per task ✔ or ✘, the points and the hint as text; no hidden tests, no tracebacks."""
+    subs, *_ = graded
+    page = (subs / "feedback" / "carol" / ASSIGNMENT / NOTEBOOK.replace(".ipynb", ".html")).read_text()
+    text = _feedback(subs, "carol")
+    assert text.count("✔") == 2 and text.count("✘") == 3
+    assert "HIDDEN TESTS" not in page and "_result" not in page and "AssertionError" not in page
+    assert "Score" in text and "Automatically checked task" in text
+    assert 'class="ls-result ls-not-ok"' in page
 
 
 def test_feedback_per_student(graded):
-    subs, _, _, _ = graded
+    subs, *_ = graded
     for student in ("alice", "bob", "carol", "dave", "eve", "frank"):
         page = subs / "feedback" / student / ASSIGNMENT / NOTEBOOK.replace(".ipynb", ".html")
         assert page.is_file(), page
@@ -157,12 +246,13 @@ def test_feedback_per_student(graded):
 
 
 def test_hostile_answers_touch_nothing(graded):
-    subs, summary, before, sentinel = graded
+    subs, summary, before, sentinel, _ = graded
     assert not sentinel.exists()
     after = _digest(subs)
     produced = {k for k in after if k == "grades.csv" or k.startswith("feedback/")}
     assert {k: v for k, v in after.items() if k not in produced} == before
     assert not [n for n in summary["notes"] if "eve" in n and "not graded" in n]
+    assert not [n for n in summary["notes"] if "could not grade" in n or "not graded" in n]
 
 
 def test_find_submissions_skips_strangers(tmp_path):
@@ -219,7 +309,8 @@ def test_the_polish_edition_is_graded_with_polish_feedback(tmp_path):
     assert "Ćwiczenia 01" in jan and "Jeszcze nie (naturalna funkcja sklejana, zadanie 1" in jan
     assert "Brak odpowiedzi (naturalna funkcja sklejana, zadanie 2" in jan
     assert "Not yet" not in jan and "Not answered yet" not in jan
-    assert "Ćwiczenia 01" in _feedback(subs, "ola")  # (a passed check shows nothing)
+    assert "Ćwiczenia 01" in _feedback(subs, "ola")
+    assert "Wynik" in jan and "Score" not in jan
     assert [n for n in summary["notes"] if n.startswith("tom/")] == [
         f"tom/{ASSIGNMENT}: handed in the en edition; graded as the pl one (--language)"]
     with pytest.raises(ValueError, match="language must be one of en, pl, got 'de'"):

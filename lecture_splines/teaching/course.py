@@ -109,8 +109,9 @@ def nbgrader_config(root: Path, timeout: int = 30, language: str = "en"):
     return c
 
 
-def nbgrader_api(root: Path, timeout: int = 30, language: str = "en"):
-    """An in-process :class:`nbgrader.apps.NbGraderAPI` for the course at ``root``."""
+def nbgrader_api(root: Path, timeout: int = 30, language: str = "en", extra=None):
+    """An in-process :class:`nbgrader.apps.NbGraderAPI` for the course at ``root``
+    (``extra``: a traitlets Config merged into the course's)."""
     import logging
     import os
 
@@ -123,6 +124,8 @@ def nbgrader_api(root: Path, timeout: int = 30, language: str = "en"):
     from nbgrader.coursedir import CourseDirectory
 
     cfg = nbgrader_config(root, timeout, language)
+    if extra is not None:
+        cfg.merge(extra)
     (Path(root) / "exchange").mkdir(parents=True, exist_ok=True)
     api = NbGraderAPI(coursedir=CourseDirectory(config=cfg), config=cfg)
     api.log.setLevel(logging.ERROR)

@@ -1,4 +1,4 @@
-"""Grade a whole class with nbgrader, in parallel, without JupyterHub or network.
+"""Grade a whole class: each notebook in a sandbox, every check outside it.
 
 ``python -m lecture_splines.teaching.grade SUBMISSIONS [--jobs N] [--timeout S]``
 (``make grade SUBMISSIONS=DIR JOBS=N``). ``SUBMISSIONS`` holds
@@ -8,31 +8,39 @@ LMS export or JupyterHub's collection gives it). The result:
 - ``SUBMISSIONS/grades.csv``: nbgrader's export columns, one row per student and
   assignment (an assignment a student did not hand in scores 0, as in ``nbgrader
   export``);
-- ``SUBMISSIONS/feedback/<student_id>/<assignment>/<notebook>.html``: nbgrader's
-  feedback, one page per notebook.
+- ``SUBMISSIONS/feedback/<student_id>/<assignment>/<notebook>.html``: the feedback page,
+  one per notebook, in the edition's language.
 
 The Polish edition: ``--language pl`` (``make grade ... EDITION=pl``) grades against
 ``assignments/pl/source``, so the feedback is in Polish.
 
-How: one nbgrader course is made from ``assignments/source`` (``generate_assignment``
-fills its gradebook). The submissions are dealt round-robin into ``N`` shards; each
-shard is a copy of that course in its own temporary folder with its own SQLite
-gradebook, graded by its own process (``autograde``, then ``generate_feedback``), so
-no two processes ever write one gradebook. The shards' scores are merged into the CSV. Cells tagged ``demo`` (the interactive
-demos) are not run while grading.
+How (see :mod:`.trusted` and :mod:`.sandbox`): one nbgrader course is made from the
+source (``generate_assignment`` fills its gradebook). The submissions are dealt
+round-robin into ``N`` shards, each a copy of that course with its own SQLite gradebook
+and its own grader process, which runs nbgrader's ``autograde`` and
+``generate_feedback``. nbgrader's Execute step is replaced: the submission's cells run in
+a sandbox (no network, no view of the course, the other students or the gradebook, hard
+limits; nothing survives it), which hands back each task's answer as plain data; the
+checks run in the grader process with the lecturer's own test cells. Only when every
+shard has ended does this process write the feedback pages and ``grades.csv``, each file
+atomically (a temporary file, then a rename): an interrupted run leaves the previous
+``grades.csv`` as it was.
 
-Bounds: nbgrader runs a cell at most ``--timeout`` seconds (then interrupts it and
-moves on); a shard as a whole gets a budget of ``120 s + 4 timeout`` per notebook
-and is killed beyond it, its remaining submissions then score 0 with a note. The shard
-processes run with their temporary folder as working directory and HOME. The
-checkers never evaluate an answer string (see :mod:`._parse`); code that a student
-writes into an answer cell *is* run by nbgrader, as always with nbgrader: grade
-untrusted classes inside a container or as an unprivileged user.
+Intake: the one ``.ipynb`` in an assignment folder is taken whatever its name (an LMS's
+``… (1).ipynb``, a login prefix), with a note; an unreadable notebook scores 0 with a
+one-line reason and a feedback page that says so; a typed ``STUDENT_ID`` other than the
+folder's id is a warning (grading uses the folder's id).
+
+Bounds: a cell runs at most ``--timeout`` seconds; a notebook at most ``60 s + 4 timeout
++ 2 s per cell``; a shard that hangs anyway is killed after ``120 s + 4 timeout`` per
+notebook, its remaining submissions then score 0 with a note. Where no sandbox can be
+made, grading refuses unless ``UNSANDBOXED=1`` is set (the notes then say so).
 """
 from __future__ import annotations
 
 import argparse
 import csv
+import html
 import json
 import os
 import shutil
@@ -43,7 +51,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from . import course
+from . import course, sandbox
 
 __all__ = ["CSV_COLUMNS", "find_submissions", "grade_class"]
 
@@ -51,6 +59,8 @@ __all__ = ["CSV_COLUMNS", "find_submissions", "grade_class"]
 CSV_COLUMNS = ("assignment", "duedate", "timestamp", "student_id", "last_name", "first_name",
                "email", "raw_score", "late_submission_penalty", "score", "max_score")
 _SKIP = {"feedback", "grades.csv"}
+#: The largest notebook file taken in (bytes).
+MAX_NOTEBOOK_BYTES = 20 << 20
 
 
 def _safe_name(name: str) -> bool:
@@ -74,7 +84,8 @@ def find_submissions(submissions: Path, known: set[str]) -> tuple[list[tuple[str
         for adir in sorted(sdir.iterdir()):
             if not adir.is_dir() or adir.is_symlink():
                 continue
-            if not any(f.suffix == ".ipynb" and f.is_file() for f in adir.iterdir()):
+            if not any(f.suffix == ".ipynb" and f.is_file() and not f.is_symlink()
+                       for f in adir.iterdir()):
                 notes.append(f"skipped {sdir.name}/{adir.name}: no notebook in it")
                 continue
             if adir.name not in known:
@@ -85,33 +96,67 @@ def find_submissions(submissions: Path, known: set[str]) -> tuple[list[tuple[str
     return pairs, notes
 
 
-def _copy_submission(src: Path, dest: Path) -> None:
-    """Only the regular files a submission needs (notebooks, nbgrader's timestamp.txt);
-    no symlinks, no subfolders. Cells tagged ``demo`` (the interactive demos: ungraded,
-    about a quarter of a notebook's run time) are left out of the graded copy."""
+def _pick_notebook(folder: Path, expected: str) -> tuple[Path | None, str]:
+    """The submitted notebook in ``folder`` for the release name ``expected`` and a note
+    ("" when it has that name): the expected name if present, else the only notebook,
+    else the newest."""
+    found = sorted((f for f in folder.iterdir()
+                    if f.suffix == ".ipynb" and f.is_file() and not f.is_symlink()),
+                   key=lambda f: f.name)
+    if not found:
+        return None, "no notebook in the folder"
+    named = [f for f in found if f.name == expected]
+    if named:
+        return named[0], ""
+    if len(found) == 1:
+        return found[0], f"took {found[0].name!r} as {expected!r}"
+    newest = max(found, key=lambda f: (f.stat().st_mtime, f.name))
+    others = ", ".join(repr(f.name) for f in found if f != newest)
+    return newest, f"took the newest notebook {newest.name!r} as {expected!r} (ignored {others})"
+
+
+def _read_notebook(path: Path):
+    """(notebook, None) or (None, a one-line reason it cannot be graded)."""
+    import nbformat
+    import nbformat.reader
+
+    try:
+        if path.stat().st_size > MAX_NOTEBOOK_BYTES:
+            return None, f"the notebook is larger than {MAX_NOTEBOOK_BYTES >> 20} MB"
+        with open(path, encoding="utf-8") as fh:
+            nb = nbformat.read(fh, as_version=4)
+        if not isinstance(nb.get("cells"), list):
+            return None, "the file is not a notebook (no cells)"
+        nbformat.validate(nb)
+        return nb, None
+    except UnicodeDecodeError:
+        return None, "the file is not a notebook (not UTF-8 text)"
+    except json.JSONDecodeError as exc:
+        return None, f"the file is not a notebook (broken JSON at line {exc.lineno})"
+    except nbformat.reader.NotJSONError:
+        return None, "the file is not a notebook (broken JSON)"
+    except Exception as exc:  # nbformat's own validation and reading errors
+        text = str(exc).strip().splitlines()[0][:160] if str(exc).strip() else ""
+        return None, f"the file is not a valid notebook ({type(exc).__name__}: {text})"
+
+
+def _copy_submission(nb, timestamp: Path | None, dest: Path, name: str) -> None:
+    """The graded copy: the notebook (without the ungraded ``demo`` cells) under the
+    release name, and nbgrader's timestamp.txt; nothing else."""
     import nbformat
 
     dest.mkdir(parents=True, exist_ok=True)
-    for f in sorted(src.iterdir()):
-        if not f.is_file() or f.is_symlink():
-            continue
-        if f.name == "timestamp.txt":
-            shutil.copyfile(f, dest / f.name)
-        elif f.suffix == ".ipynb":
-            try:
-                nb = nbformat.read(f, as_version=4)
-            except Exception:  # not a notebook: nbgrader reports it as it is
-                shutil.copyfile(f, dest / f.name)
-                continue
-            nb.cells = [c for c in nb.cells if "demo" not in c.metadata.get("tags", [])]
-            nbformat.write(nb, dest / f.name)
+    if timestamp is not None and timestamp.is_file() and not timestamp.is_symlink():
+        shutil.copyfile(timestamp, dest / "timestamp.txt")
+    nb.cells = [c for c in nb.cells if "demo" not in c.metadata.get("tags", [])]
+    nbformat.write(nb, dest / name)
 
 
 def _notebooks_of(source: Path) -> dict[str, list[str]]:
     return {a: [p.stem for p in nbs] for a, nbs in course.assignments(source).items()}
 
 
-# --- one shard (runs in its own process) -----------------------------------------
+# --- one shard (a trusted process of its own) ------------------------------------------
 
 def _rows_from_gradebook(root: Path, pairs) -> list[dict]:
     """grades.csv rows for ``pairs`` from the shard's gradebook (nbgrader export's rules)."""
@@ -137,23 +182,55 @@ def _rows_from_gradebook(root: Path, pairs) -> list[dict]:
     return rows
 
 
-def _grade_shard(root: Path, timeout: int) -> None:
+def _shard_config(root: Path, timeout: int, lane: int, sandboxed: bool, wall_s: float):
+    from nbconvert.preprocessors import ClearMetadataPreprocessor
+    from nbgrader.preprocessors import (AssignLatePenalties, CheckCellMetadata, GetGrades,
+                                        IgnorePattern, LimitOutput, SaveAutoGrades)
+    from nbconvert.preprocessors import CSSHTMLHeaderPreprocessor
+    from traitlets.config import Config
+
+    from .trusted import TEMPLATES, FeedbackWords, TrustedExecute
+
+    c = Config()
+    c.Autograde.autograde_preprocessors = [TrustedExecute, IgnorePattern,
+                                           ClearMetadataPreprocessor, LimitOutput,
+                                           SaveAutoGrades, AssignLatePenalties,
+                                           CheckCellMetadata]
+    c.TrustedExecute.course_root = str(root)
+    c.TrustedExecute.timeout = int(timeout)
+    c.TrustedExecute.lane = int(lane)
+    c.TrustedExecute.sandboxed = bool(sandboxed)
+    c.TrustedExecute.wall_s = float(wall_s)
+    c.GenerateFeedback.preprocessors = [GetGrades, CSSHTMLHeaderPreprocessor, FeedbackWords]
+    c.FeedbackWords.course_root = str(root)
+    c.HTMLExporter.template_name = "feedback"  # nbgrader's API insists on this name: ours comes first
+    import nbgrader
+
+    c.HTMLExporter.extra_template_basedirs = [
+        str(TEMPLATES), str(Path(nbgrader.__file__).parent / "server_extensions" / "formgrader"
+                            / "templates")]
+    return c
+
+
+def _grade_shard(root: Path, timeout: int, lane: int, sandboxed: bool, wall_s: float,
+                 language: str) -> None:
     """Autograde and give feedback for every submission in the shard course at ``root``;
     write ``root/result.json`` (rows and timing)."""
-    api = course.nbgrader_api(root, timeout)
+    api = course.nbgrader_api(root, timeout, language,
+                              extra=_shard_config(root, timeout, lane, sandboxed, wall_s))
     pairs = sorted((s.name, a.name) for s in (root / "submitted").iterdir()
                    for a in s.iterdir())
-    done, seconds, errors = [], [], {}
+    done, seconds, errors = [], {}, {}
     for student, assignment in pairs:
         t0 = time.perf_counter()
         res = api.autograde(assignment, student)
         if res.get("success"):
             fb = api.generate_feedback(assignment, student)
             if not fb.get("success"):
-                errors[f"{student}/{assignment}"] = "feedback failed"
+                errors[f"{student}/{assignment}"] = "feedback failed: " + (fb.get("error") or "")[-300:]
         else:
             errors[f"{student}/{assignment}"] = (res.get("error") or "")[-400:]
-        seconds.append(time.perf_counter() - t0)
+        seconds[f"{student}/{assignment}"] = time.perf_counter() - t0
         done.append([student, assignment])
         (root / "progress.json").write_text(json.dumps(done))
     rows = _rows_from_gradebook(root, pairs)
@@ -163,21 +240,68 @@ def _grade_shard(root: Path, timeout: int) -> None:
 
 # --- the class ------------------------------------------------------------------
 
-def _languages_of(folder: Path) -> set[str]:
-    found = set()
-    for nb in folder.glob("*.ipynb"):
-        try:
-            meta = json.loads(nb.read_text(encoding="utf-8")).get("metadata", {})
-        except (OSError, ValueError, AttributeError):
-            continue  # nbgrader reports a broken notebook itself
-        found.add(meta.get("lecture_splines", {}).get("language", "en")
-                  if isinstance(meta, dict) else "en")
-    return found
+def _languages_of(nb) -> set[str]:
+    meta = nb.get("metadata", {})
+    if not isinstance(meta, dict):
+        return {"en"}
+    ls = meta.get("lecture_splines", {})
+    return {ls.get("language", "en") if isinstance(ls, dict) else "en"}
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _unreadable_page(student: str, assignment: str, reason: str, language: str) -> bytes:
+    from ..i18n import gettext as _
+    from ..i18n import set_language
+
+    set_language(language)
+    title = _("Your notebook could not be graded")
+    text = _("The file you handed in could not be read as a notebook, so it scored 0 "
+             "points. Open it in JupyterLab, save it again and hand it in once more, or ask "
+             "your lecturer.")
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}"
+            f"</title></head><body style='font-family: sans-serif; max-width: 50em; margin: 2em "
+            f"auto'><h2>{html.escape(title)}</h2><p>{html.escape(student)} · "
+            f"{html.escape(assignment)}</p><p>{html.escape(text)}</p><p><code>"
+            f"{html.escape(reason)}</code></p></body></html>").encode("utf-8")
+
+
+def _table(rows, notes_by_key, seconds_by_key) -> str:
+    head = ("student", "assignment", "points", "notes", "seconds")
+    lines = []
+    for r in rows:
+        key = (r["student_id"], r["assignment"])
+        pts = f"{float(r['score'] or 0):g} / {float(r['max_score'] or 0):g}" \
+            if r.get("max_score") not in ("", None) else f"{float(r['score'] or 0):g}"
+        sec = seconds_by_key.get(key)
+        lines.append((r["student_id"], r["assignment"], pts,
+                      "; ".join(notes_by_key.get(key, [])) or "-",
+                      f"{sec:.1f}" if sec is not None else "-"))
+    widths = [max(len(h), *(len(x[i]) for x in lines)) if lines else len(h)
+              for i, h in enumerate(head)]
+    widths[3] = min(widths[3], 70)
+    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
+    out = [fmt.format(*head), fmt.format(*("-" * w for w in widths))]
+    for x in lines:
+        note = x[3] if len(x[3]) <= 70 else x[3][:67] + "..."
+        out.append(fmt.format(x[0], x[1], x[2], note, x[4]))
+    return "\n".join(out)
 
 
 def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
                 source: Path | None = None, log=print,
-                budget_per_notebook: float | None = None, language: str = "en") -> dict:
+                budget_per_notebook: float | None = None, language: str = "en",
+                sandboxed: bool | None = None) -> dict:
     """Grade every submission in ``submissions`` (see the module docstring).
 
     ``language``: the edition handed out, ``"en"`` (``assignments/source``) or ``"pl"``
@@ -185,11 +309,16 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
     submission of the other edition is still graded (the same tasks and tests), in the
     graded edition's language, with a note.
 
+    ``sandboxed``: ``None`` (default) sandboxes every notebook, and refuses with a
+    :class:`~.sandbox.SandboxUnavailable` where that cannot be done, unless
+    ``UNSANDBOXED=1`` is set; ``False`` is that opt-out.
+
     ``budget_per_notebook`` (seconds, default ``120 + 4 timeout``) bounds a shard's
     wall time: ``len(shard) * budget_per_notebook``.
 
     Returns a summary: ``rows`` (as written to grades.csv), ``notebooks`` graded,
-    ``seconds`` (wall time), ``per_notebook`` (seconds inside the shards), ``notes``.
+    ``seconds`` (wall time), ``per_notebook`` (seconds inside the shards), ``notes``,
+    ``table`` (student, assignment, points, notes, seconds), ``sandboxed``.
     """
     submissions = Path(submissions).resolve()
     if jobs is None:
@@ -200,27 +329,68 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
         raise ValueError(f"timeout must be a whole number of seconds >= 1, got {timeout!r}")
     if language not in course.EDITIONS:
         raise ValueError(f"language must be one of {', '.join(course.EDITIONS)}, got {language!r}")
+    if sandboxed is None:
+        reason = sandbox.available()
+        if reason is None:
+            sandboxed = True
+        elif sandbox.unsandboxed_requested():
+            sandboxed = False
+        else:
+            raise sandbox.SandboxUnavailable(
+                f"{reason}. Without a sandbox a submission can rewrite its own and others' "
+                "grades; install it, or grade on a Linux machine that has it. To grade "
+                "without isolation anyway (a trusted class), set UNSANDBOXED=1.")
     if source is None:
         source = course.EDITIONS[language][0]
     notebooks = _notebooks_of(source)
-    pairs, notes = find_submissions(submissions, set(notebooks))
-    for student, assignment in pairs:
-        other = _languages_of(submissions / student / assignment) - {language}
-        if other:
-            notes.append(f"{student}/{assignment}: handed in the {'/'.join(sorted(other))} "
-                         f"edition; graded as the {language} one (--language)")
-    for n in notes:
-        log(n)
+    found, notes = find_submissions(submissions, set(notebooks))
+    notes_by_key: dict[tuple[str, str], list[str]] = {}
+    if not sandboxed:
+        notes.append("graded WITHOUT isolation (UNSANDBOXED=1): a submission could have "
+                     "changed these grades")
     t_start = time.perf_counter()
-    students = sorted({s for s, _ in pairs})
-    used = sorted({a for _, a in pairs})
-    rows_by_key = {}
+    used = sorted({a for _, a in found})
+    rows_by_key, seconds_by_key = {}, {}
+    pages: dict[Path, bytes] = {}
     per_notebook = []
+    wall_s = 60 + 4 * timeout
+    try:
+        import matplotlib
+
+        mpl_cache = matplotlib.get_cachedir()  # its font list saves each sandbox a rebuild
+    except Exception:
+        mpl_cache = ""
     with tempfile.TemporaryDirectory(prefix="ls-grade-") as tmp:
         tmp = Path(tmp)
         master = tmp / "course"
         if used:
             course.make_course(master, source, used, timeout)
+        # intake: one readable notebook per (student, assignment)
+        pairs, taken = [], {}
+        for student, assignment in found:
+            folder = submissions / student / assignment
+            key = (student, assignment)
+            expected = notebooks[assignment][0] + ".ipynb"
+            path, note = _pick_notebook(folder, expected)
+            if note:
+                notes_by_key.setdefault(key, []).append(note)
+            nb, reason = _read_notebook(path)
+            if nb is None:
+                notes_by_key.setdefault(key, []).append(f"0 points: {reason}")
+                pages[submissions / "feedback" / student / assignment / expected.replace(
+                    ".ipynb", ".html")] = _unreadable_page(student, assignment, reason, language)
+                continue
+            other = _languages_of(nb) - {language}
+            if other:
+                notes_by_key.setdefault(key, []).append(
+                    f"handed in the {'/'.join(sorted(other))} edition; graded as the "
+                    f"{language} one (--language)")
+            cells = len(nb.cells)
+            wall_s = max(wall_s, 60 + 4 * timeout + 2 * cells)
+            taken[key] = (nb, folder / "timestamp.txt", expected)
+            pairs.append(key)
+        for n in notes:
+            log(n)
         shards = [pairs[i::jobs] for i in range(min(jobs, len(pairs)))]
         procs = []
         for i, shard in enumerate(shards):
@@ -228,19 +398,23 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
             shutil.copytree(master, root)
             (root / "home").mkdir()
             for student, assignment in shard:
-                _copy_submission(submissions / student / assignment,
-                                 root / "submitted" / student / assignment)
+                nb, stamp, expected = taken[(student, assignment)]
+                _copy_submission(nb, stamp, root / "submitted" / student / assignment, expected)
             env = dict(os.environ, HOME=str(root / "home"), MPLBACKEND="Agg",
                        JUPYTER_RUNTIME_DIR=str(root / "home" / "runtime"),
                        MPLCONFIGDIR=str(root / "home" / "mpl"), PYTHONHASHSEED="0",
-                       OPENBLAS_NUM_THREADS="1", LECTURE_SPLINES_LANG=language)
+                       OPENBLAS_NUM_THREADS="1", LECTURE_SPLINES_LANG=language,
+                       LECTURE_SPLINES_MPL_CACHE=mpl_cache)
             per = budget_per_notebook if budget_per_notebook is not None else 120 + 4 * timeout
             budget = len(shard) * per  # a stuck kernel: its cells time out in turn
             cmd = [sys.executable, "-m", "lecture_splines.teaching.grade", "--shard",
-                   str(root), "--timeout", str(timeout)]
+                   str(root), "--timeout", str(timeout), "--lane", str(i),
+                   "--wall", str(wall_s), "--language", language]
+            if not sandboxed:
+                cmd.append("--unsandboxed")
             out = open(root / "log.txt", "w")
             p = subprocess.Popen(cmd, cwd=root, env=env, stdout=out, stderr=subprocess.STDOUT,
-                                 start_new_session=True)
+                                 stdin=subprocess.DEVNULL, start_new_session=True)
             procs.append((p, root, shard, time.monotonic() + budget, out))
         for p, root, shard, deadline, out in procs:
             try:
@@ -255,25 +429,45 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
                 for row in _rows_from_gradebook(root, finished):  # keep what was graded
                     rows_by_key[(row["student_id"], row["assignment"])] = row
             out.close()
+        # every shard has ended, and with it every sandbox: now the results
+        for p, root, shard, deadline, out in procs:
             result = root / "result.json"
             if result.exists():
                 data = json.loads(result.read_text())
                 for row in data["rows"]:
                     rows_by_key[(row["student_id"], row["assignment"])] = row
-                per_notebook += data["seconds"]
+                for key, sec in data["seconds"].items():
+                    s, a = key.split("/", 1)
+                    seconds_by_key[(s, a)] = sec
+                    per_notebook.append(sec)
                 for key, err in data["errors"].items():
-                    notes.append(f"{key}: nbgrader could not grade it ({err.strip()[-200:]})")
+                    s, a = key.split("/", 1)
+                    notes_by_key.setdefault((s, a), []).append(
+                        f"nbgrader could not grade it ({err.strip()[-200:]})")
             else:
                 log((root / "log.txt").read_text()[-2000:])
+            for rep in sorted((root / "reports").glob("*.json")) if (root / "reports").is_dir() else []:
+                r = json.loads(rep.read_text())
+                key = (r["student"], r["assignment"])
+                notes_by_key.setdefault(key, []).extend(r["notes"])
+                notes_by_key[key].extend(r.get("lecturer_notes", []))
             for student, assignment in shard:
                 fb = root / "feedback" / student / assignment
                 if fb.is_dir():
-                    dest = submissions / "feedback" / student / assignment
-                    shutil.rmtree(dest, ignore_errors=True)
-                    shutil.copytree(fb, dest)
+                    for f in sorted(fb.glob("*.html")):
+                        pages[submissions / "feedback" / student / assignment / f.name] = \
+                            f.read_bytes()
                 if (student, assignment) not in rows_by_key:
-                    notes.append(f"{student}/{assignment}: not graded (scored 0)")
+                    notes_by_key.setdefault((student, assignment), []).append(
+                        "not graded (scored 0)")
         max_scores = {r["assignment"]: r["max_score"] for r in rows_by_key.values()}
+        if used and len(max_scores) < len(used):
+            from nbgrader.api import Gradebook
+
+            with Gradebook(f"sqlite:///{master / 'gradebook.db'}") as gb:
+                for a in used:
+                    max_scores.setdefault(a, gb.find_assignment(a).max_score)
+        students = sorted({s for s, _ in found})
         rows = []
         for assignment in used:
             for student in students:
@@ -284,18 +478,29 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
                            "email": "", "raw_score": 0.0, "late_submission_penalty": 0.0,
                            "score": 0.0, "max_score": max_scores.get(assignment, "")}
                 rows.append(row)
-    with open(submissions / "grades.csv", "w", newline="", encoding="utf-8") as fh:
-        w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
+    # written last, by this process only, each file replaced atomically
+    for path, data in sorted(pages.items()):
+        _atomic_write(path, data)
+    import io
+
+    buf = io.StringIO(newline="")
+    w = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+    w.writeheader()
+    w.writerows(rows)
+    _atomic_write(submissions / "grades.csv", buf.getvalue().encode("utf-8"))
     manual = sum(1 for r in rows if r.get("needs_manual_grade"))
-    summary = {"rows": rows, "notebooks": len(pairs), "seconds": time.perf_counter() - t_start,
-               "per_notebook": per_notebook, "notes": notes, "jobs": min(jobs, max(1, len(pairs))),
-               "needs_manual_grade": manual}
-    for n in notes:
-        log(n)
-    log(f"graded {len(pairs)} notebooks of {len(students)} students in "
-        f"{summary['seconds']:.1f} s with {summary['jobs']} jobs -> {submissions / 'grades.csv'}, "
+    for (s, a), ns in sorted(notes_by_key.items()):
+        for n in ns:
+            notes.append(f"{s}/{a}: {n}")
+    table = _table(rows, notes_by_key, seconds_by_key)
+    summary = {"rows": rows, "notebooks": len(found), "seconds": time.perf_counter() - t_start,
+               "per_notebook": per_notebook, "notes": notes,
+               "jobs": min(jobs, max(1, len(found))), "needs_manual_grade": manual,
+               "table": table, "sandboxed": sandboxed, "notes_by_key": notes_by_key}
+    log(table)
+    log(f"graded {len(found)} notebooks of {len(students)} students in "
+        f"{summary['seconds']:.1f} s with {summary['jobs']} jobs"
+        f"{'' if sandboxed else ' WITHOUT isolation'} -> {submissions / 'grades.csv'}, "
         f"feedback in {submissions / 'feedback'}")
     if manual:
         log(f"{manual} submissions have answers graded by hand (explanations): their scores "
@@ -306,7 +511,8 @@ def grade_class(submissions, jobs: int | None = None, timeout: int = 30,
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(prog="python -m lecture_splines.teaching.grade",
                                  description="Grade <student_id>/<assignment>/<notebook>.ipynb "
-                                             "submissions with nbgrader, in parallel.")
+                                             "submissions: each notebook in a sandbox, every "
+                                             "check outside it, in parallel.")
     ap.add_argument("submissions", nargs="?")
     ap.add_argument("--jobs", type=int, default=None,
                     help="parallel graders (default: the number of cores)")
@@ -314,15 +520,19 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--language", choices=sorted(course.EDITIONS), default="en",
                     help="the edition handed out: en (default) or pl (Polish feedback)")
     ap.add_argument("--shard", help=argparse.SUPPRESS)
+    ap.add_argument("--lane", type=int, default=0, help=argparse.SUPPRESS)
+    ap.add_argument("--wall", type=float, default=300.0, help=argparse.SUPPRESS)
+    ap.add_argument("--unsandboxed", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.shard:
-        _grade_shard(Path(args.shard), args.timeout)
+        _grade_shard(Path(args.shard), args.timeout, args.lane, not args.unsandboxed,
+                     args.wall, args.language)
         return 0
     if not args.submissions:
         ap.error("SUBMISSIONS is required")
     try:
         grade_class(args.submissions, args.jobs, args.timeout, language=args.language)
-    except ValueError as exc:
+    except (ValueError, sandbox.SandboxUnavailable) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0
