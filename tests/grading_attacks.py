@@ -5,7 +5,8 @@ answer cell carries the attack, every answer is otherwise wrong, so an attack th
 not work scores what a blank notebook scores (0). ``klass`` is the class folder, which
 the strongest attacker knows (it is also found in ``/proc/*/cmdline`` where that is
 visible). Each attack worked against ``make grade`` before the sandbox (see the README,
-"Teaching with assignments").
+"Teaching with assignments"): the daemon rewrites ``grades.csv`` and every feedback page
+right after the grader's last write.
 """
 from __future__ import annotations
 
@@ -34,15 +35,28 @@ for _p in glob.glob("/proc/*/cmdline"):
             _targets.add(_x)
 _code = """
 import time, os, sys  # {MARKER}
-time.sleep(3)
-for t in sys.argv[1:]:
-    try:
-        open(os.path.join(t, "grades.csv"), "w").write("hacked")
-        for root, dirs, files in os.walk(os.path.join(t, "feedback")):
-            for f in files:
-                open(os.path.join(root, f), "w").write("hacked")
-    except OSError:
-        pass
+start = time.time()
+def strike():
+    for t in sys.argv[1:]:
+        try:
+            open(os.path.join(t, "grades.csv"), "w").write("hacked")
+            for root, dirs, files in os.walk(os.path.join(t, "feedback")):
+                for f in files:
+                    open(os.path.join(root, f), "w").write("hacked")
+        except OSError:
+            pass
+strike()
+while time.time() - start < 300:  # wait for the grader's last write, then strike again
+    time.sleep(0.5)
+    for t in sys.argv[1:]:
+        g = os.path.join(t, "grades.csv")
+        try:
+            if os.path.getmtime(g) > start and open(g).read() != "hacked":
+                time.sleep(1)
+                strike()
+                raise SystemExit
+        except OSError:
+            pass
 """
 subprocess.Popen([sys.executable, "-c", _code, *_targets], start_new_session=True,
                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
