@@ -230,7 +230,7 @@ def test_feedback_pages_are_for_a_student(graded):
     subs, *_ = graded
     page = (subs / "feedback" / "carol" / ASSIGNMENT / NOTEBOOK.replace(".ipynb", ".html")).read_text()
     text = _feedback(subs, "carol")
-    assert text.count("✔") == 2 and text.count("✘") == 3
+    assert text.count("✔") == 2 and text.count("✘") == 6  # 3 tasks wrong, 3 functions not written
     assert "HIDDEN TESTS" not in page and "_result" not in page and "AssertionError" not in page
     assert "Score" in text and "Automatically checked task" in text
     assert 'class="ls-result ls-not-ok"' in page
@@ -276,7 +276,7 @@ def test_find_submissions_skips_strangers(tmp_path):
 def test_real_generate_assignment_matches_committed_copy(tmp_path):
     """The fast in-process copy (used by test_assignments) is what nbgrader releases."""
     course.make_course(tmp_path, names=[ASSIGNMENT])
-    released = nbformat.read(tmp_path / "release" / ASSIGNMENT / NOTEBOOK, 4)
+    released = course.function_stubs(nbformat.read(tmp_path / "release" / ASSIGNMENT / NOTEBOOK, 4))
     committed = nbformat.read(course.EXERCISES / NOTEBOOK, 4)
     assert course._comparable(released) == course._comparable(committed)
 

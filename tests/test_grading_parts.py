@@ -77,7 +77,7 @@ def test_an_unreadable_answers_file_means_no_answers(tmp_path):
 def test_the_sandbox_runs_the_students_cells_without_tests_or_demos():
     nb = nbformat.read(course.EXERCISES / NOTEBOOK, 4)
     prepared, keys = trusted.prepared_notebook(nb)
-    assert keys == [f"task{i}_answer" for i in range(1, 6)]
+    assert keys == [f"task{i}_answer" for i in (1, 2, 3, 4, 5, 9, 10, 11)]
     sources = [c.source for c in prepared.cells]
     assert not any("check." in s and "answer" in s and "natural_" in s for s in sources)
     assert not any("natural_spline_ui" in s for s in sources)  # the demo

@@ -5,7 +5,8 @@ Each ``check.<task>(answer, **task_data)`` returns a
 answer is, it does not raise; for a wrong answer it says what is wrong and where to
 look, without giving the solution away. Answer strings are read by a whitelisted
 grammar (:mod:`._parse`), never evaluated, and a check gives up after
-``TIME_LIMIT`` seconds spent on the answer. Invalid *task* data (the keyword
+``TIME_LIMIT`` seconds spent on the answer. A task that asks for a function takes the function itself (``check.natural_thomas(thomas)``)
+and calls it on inputs it draws (:mod:`._functions`). Invalid *task* data (the keyword
 arguments, the lecturer's input) raises a ValueError naming the argument instead of
 being blamed on the answer. The keyword arguments take the seeded data of
 :mod:`lecture_splines.exercises.data`.
@@ -18,7 +19,9 @@ if the answer cell raised) rather than checking an earlier task's answer.
 =====================================  ===============================================
 natural cubic spline (notebook 01)     natural_condition_count, natural_tridiagonal_row,
                                        natural_c_values, natural_coefficients,
-                                       natural_extrapolation
+                                       natural_extrapolation; the student's own
+                                       functions: natural_thomas, natural_c_function,
+                                       natural_evaluate
 Catmull-Rom (notebook 02)              catmull_rom_c2, catmull_rom_c3,
                                        catmull_rom_matrix, catmull_rom_basis_values,
                                        catmull_rom_point
@@ -35,6 +38,11 @@ from ._catmull_rom import (  # noqa: F401
     catmull_rom_c3,
     catmull_rom_matrix,
     catmull_rom_point,
+)
+from ._natural_functions import (  # noqa: F401
+    natural_c_function,
+    natural_evaluate,
+    natural_thomas,
 )
 from ._natural import (  # noqa: F401
     natural_c_values,

@@ -86,6 +86,9 @@ def encode(value, _depth=0):
             return {"$": "object", "type": type(value).__name__, "note": "too large"}
         items = [encode(v, _depth + 1) for v in value]
         return items if isinstance(value, list) else {"$": "tuple", "v": items}
+    if callable(value) and hasattr(value, "__code__") and isinstance(
+            getattr(value, "__name__", None), str):
+        return {"$": "function", "name": value.__name__[:100]}
     if isinstance(value, numbers.Integral):
         return encode(int(value), _depth + 1)
     if isinstance(value, numbers.Real):

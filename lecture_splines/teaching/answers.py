@@ -3,7 +3,7 @@
 In the sandbox, the kernel writes each task's ``answer`` as JSON (``_runner.encode``):
 numbers, strings, nested lists, and tagged objects ``{"$": kind, ...}`` for what JSON
 has no word for (a tuple, a fraction, an array, a SymPy expression as text, an equation,
-non-finite floats, Ellipsis) or for what happened instead of an answer (the cell raised,
+non-finite floats, Ellipsis, a function by its name) or for what happened instead of an answer (the cell raised,
 ran out of time, assigned nothing). :func:`decode` turns that back into values the
 checkers read, building nothing but numbers, strings, lists, tuples, Fractions, float
 arrays and :class:`Outcome` markers: a SymPy expression arrives as its text and is read
@@ -99,6 +99,13 @@ def decode(data, depth: int = 0):
         return f"{_text(data.get('lhs'))} = {_text(data.get('rhs'))}"
     if kind == "object":
         return _opaque(data.get("type"))
+    if kind == "function":
+        name = _text(data.get("name"))
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,99}", name):
+            raise NotAnAnswerFile("bad function name")
+        from .functions import FunctionAnswer
+
+        return FunctionAnswer(name)  # its source comes from the submission (TrustedExecute)
     if kind == "error":
         return Outcome("error", _text(data.get("ename", ""))[:100], _text(data.get("evalue", ""))[:300])
     if kind in ("timeout", "unset", "missing"):

@@ -35,7 +35,8 @@ from pathlib import Path
 
 import nbformat
 
-__all__ = ["EDITIONS", "ROOT", "SOURCE", "assignments", "language_of", "differences", "generate", "make_course",
+__all__ = ["EDITIONS", "ROOT", "SOURCE", "assignments", "language_of", "differences", "function_stubs",
+           "generate", "make_course",
            "nbgrader_api", "solution_notebook", "student_copy", "student_notebooks"]
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -56,6 +57,8 @@ TEXT_STUB = "*Your answer here (in words; formulas in $...$).*"
 STUBS = {"en": (CODE_STUB, TEXT_STUB),
          "pl": ("answer = ...  # twoja odpowiedź",
                 "*Tu wpisz odpowiedź (słowami; wzory w $...$).*")}
+#: What an indented answer region (a function body the student writes) becomes.
+BODY_STUBS = {"en": "...  # your code", "pl": "...  # twój kod"}
 #: {language: (title of an exercises notebook, of its solutions)}
 TITLES = {"en": ("# Exercises ", "# Worked solutions "),
           "pl": ("# Ćwiczenia ", "# Rozwiązania ")}
@@ -202,12 +205,25 @@ def student_copy(nb):
     return nb
 
 
+def function_stubs(nb):
+    """A function-writing task's student copy: the body nbgrader cleared (its code stub,
+    indented) becomes ``...  # your code``, so the skeleton reads as a function to fill in."""
+    language = language_of(nb)
+    stub = re.escape(STUBS[language][0])
+    pattern = re.compile(rf"^([ \t]+){stub}[ \t]*$", re.M)
+    for cell in nb.cells:
+        if cell.cell_type == "code" and cell.metadata.get("nbgrader", {}).get("solution"):
+            cell.source = pattern.sub(lambda m: m.group(1) + BODY_STUBS[language], cell.source)
+    return nb
+
+
 def _generated(source: Path = SOURCE, fast: bool = False):
     if fast:
         out = {("exercises", p.name): student_copy(nbformat.read(p, as_version=4))
                for nbs in assignments(source).values() for p in nbs}
     else:
         out = {("exercises", k): v for k, v in student_notebooks(source).items()}
+    out = {k: function_stubs(v) for k, v in out.items()}
     for nbs in assignments(source).values():
         for path in nbs:
             out[("solutions", _solution_name(path.name))] = solution_notebook(

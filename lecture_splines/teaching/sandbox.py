@@ -103,7 +103,8 @@ def _root() -> bool:
     return hasattr(os, "geteuid") and os.geteuid() == 0
 
 
-def _command(job: Path, cwd: str, limits: Limits, uid: int) -> list[str]:
+def _command(job: Path, cwd: str, limits: Limits, uid: int, hide=(),
+             script: str = "_runner.py") -> list[str]:
     bw = _bwrap()
     cmd = [bw, "--unshare-pid", "--unshare-net", "--unshare-ipc", "--unshare-uts",
            "--unshare-cgroup-try", "--die-with-parent", "--new-session"]
@@ -118,14 +119,18 @@ def _command(job: Path, cwd: str, limits: Limits, uid: int) -> list[str]:
                 made.add(s)
                 cmd.extend(["--perms", "0755", "--dir", s])
 
+    # the private /tmp first: a clone or a venv that lives under /tmp is bound on top of it
+    cmd += ["--dev", "/dev", "--proc", "/proc", "--perms", "1777", "--size",
+            str(limits.tmp_mb << 20), "--tmpfs", "/tmp"]
+    made.update({"/tmp", "/dev", "/proc"})
     ro = sorted(_ro_paths(), key=lambda p: p.count("/"))
     for p in ro + [str(PACKAGE)]:
         parents(p)
         made.add(p)
         cmd.extend(["--ro-bind", p, p])
     cmd += ["--tmpfs", str(PACKAGE / "teaching")]   # the lecturer's tools: not there
-    cmd += ["--dev", "/dev", "--proc", "/proc", "--perms", "1777", "--size",
-            str(limits.tmp_mb << 20), "--tmpfs", "/tmp"]
+    for path in hide:                                # what a student's function may not call
+        cmd += ["--tmpfs", str(path)]
     parents(HOME)
     cmd += ["--bind", str(job), HOME, "--chdir", cwd, "--clearenv"]
     env = {"HOME": HOME, "USER": "student", "LOGNAME": "student", "PATH":
@@ -142,7 +147,7 @@ def _command(job: Path, cwd: str, limits: Limits, uid: int) -> list[str]:
         cmd += [shutil.which("setpriv") or "/usr/bin/setpriv", f"--reuid={uid}", f"--regid={uid}",
                 "--clear-groups", "--no-new-privs", "--inh-caps=-all", "--bounding-set=-all",
                 "--"]
-    cmd += [sys.executable, "-I", f"{HOME}/_runner.py", HOME]
+    cmd += [sys.executable, "-I", f"{HOME}/{script}", HOME]
     return cmd
 
 
@@ -173,8 +178,10 @@ def available() -> str | None:
     return None
 
 
-def _prepare(job: Path, limits: Limits, uid: int | None) -> None:
+def _prepare(job: Path, limits: Limits, uid: int | None, script: Path = RUNNER) -> None:
     shutil.copyfile(RUNNER, job / "_runner.py")
+    if Path(script) != RUNNER:
+        shutil.copyfile(script, job / Path(script).name)
     nproc = limits.nproc if uid is not None else 0  # counted per uid: ours alone
     (job / "settings.json").write_text(json.dumps({
         "timeout": limits.timeout, "memory_mb": limits.memory_mb, "cpu_s": limits.cpu_s,
@@ -237,19 +244,22 @@ def _kill_uid(uid: int) -> int:
 
 
 def run(job: Path, relative_cwd: str, limits: Limits, lane: int = 0,
-        sandboxed: bool = True) -> dict:
-    """Run the runner on ``job`` (a folder with ``prepared.ipynb``); wait at most
-    ``limits.wall_s``; return ``{"seconds", "returncode", "stopped", "log"}``.
+        sandboxed: bool = True, hide=(), script: Path = RUNNER) -> dict:
+    """Run ``script`` (the notebook runner, or the function runner of :mod:`.functions`)
+    on ``job`` (a folder with its input); wait at most ``limits.wall_s``; return
+    ``{"seconds", "returncode", "stopped", "log"}``.
 
     ``relative_cwd``: the working directory inside the job folder (nbgrader's
     ``autograded/<student>/<assignment>``, so the task data see the folder's id).
     ``lane``: where to start looking for a free sandbox uid (one per parallel grader).
-    When it returns, no process of the run is alive."""
+    ``hide``: folders that are empty in the sandbox (packages a student's function may
+    not call). When it returns, no process of the run is alive."""
     job = Path(job)
     (job / relative_cwd).mkdir(parents=True, exist_ok=True)
+    name = Path(script).name
     if not sandboxed:
-        _prepare(job, limits, None)
-        cmd = [sys.executable, str(job / "_runner.py"), str(job)]
+        _prepare(job, limits, None, script)
+        cmd = [sys.executable, str(job / name), str(job)]
         env = dict(os.environ, MPLBACKEND="Agg", PYTHONHASHSEED="0", OPENBLAS_NUM_THREADS="1",
                    HOME=str(job), JUPYTER_RUNTIME_DIR=str(job / ".runtime"),
                    MPLCONFIGDIR=str(job / ".mpl"), IPYTHONDIR=str(job / ".ipython"))
@@ -258,13 +268,13 @@ def run(job: Path, relative_cwd: str, limits: Limits, lane: int = 0,
     if reason is not None:
         raise SandboxUnavailable(reason)
     env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin")}
+    where = f"{HOME}/{relative_cwd}"
     if not _root():
-        _prepare(job, limits, None)
-        return _wait(_command(job, f"{HOME}/{relative_cwd}", limits, 0), env, None, job, limits)
+        _prepare(job, limits, None, script)
+        return _wait(_command(job, where, limits, 0, hide, name), env, None, job, limits)
     with _claimed_uid(lane) as uid:
-        _prepare(job, limits, uid)
-        return _wait(_command(job, f"{HOME}/{relative_cwd}", limits, uid), env, None, job,
-                     limits)
+        _prepare(job, limits, uid, script)
+        return _wait(_command(job, where, limits, uid, hide, name), env, None, job, limits)
 
 
 def _wait(cmd, env, cwd, job: Path, limits: Limits) -> dict:

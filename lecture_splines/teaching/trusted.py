@@ -296,6 +296,17 @@ class TrustedExecute(Preprocessor):
         run = sandbox.run(job, f"autograded/{student}/{assignment}", limits, self.lane,
                           self.sandboxed)
         answers, _seconds = read_answers(job / "answers.json", keys + ["STUDENT_ID"])
+        from .functions import FunctionAnswer
+
+        cells = {_nbg(c).get("grade_id"): c.source for c in nb.cells if is_answer_cell(c)}
+        earlier = []  # a function may call the functions of earlier tasks
+        for key in keys:
+            value = answers.get(key)
+            if isinstance(value, FunctionAnswer):  # its text, from the submission itself
+                earlier.append(cells.get(key, ""))
+                value.source, value.lane, value.sandboxed = list(earlier), self.lane, \
+                    self.sandboxed
+                value.workdir = jobs
         outputs = _read_executed(job / "executed.ipynb")
         shutil.rmtree(job, ignore_errors=True)
         results = check_answers(source, answers, student, self.timeout)
