@@ -21,6 +21,16 @@
 #include <Python.h>
 #include <math.h>
 
+/* *r = a * b for a, b >= 0; 0 (and *r untouched) when the product would overflow. */
+static int
+checked_product(Py_ssize_t a, Py_ssize_t b, Py_ssize_t *r)
+{
+    if (a < 0 || b < 0 || (a != 0 && b > PY_SSIZE_T_MAX / a))
+        return 0;
+    *r = a * b;
+    return 1;
+}
+
 static PyObject *
 evaluate_sorted(PyObject *self, PyObject *args)
 {
@@ -33,9 +43,16 @@ evaluate_sorted(PyObject *self, PyObject *args)
     PyObject *result = NULL;
     const Py_ssize_t d = (Py_ssize_t)sizeof(double);
     const Py_ssize_t m = t.len / d, nb = breaks.len / d;
-    if (t.len % d || breaks.len % d || columns < 1 || width < 1 || piece < 0 || piece > nb
-        || out.len != m * width * d || origin.len != (nb + 1) * d
-        || coef.len != columns * (nb + 1) * width * d) {
+    /* Sizes in doubles, each product checked before it is formed (a width or a
+     * number of columns near PY_SSIZE_T_MAX must not wrap around to a small,
+     * consistent-looking size); a buffer's length is a multiple of d here. */
+    Py_ssize_t values, per_power, coefficients;
+    if (t.len % d || breaks.len % d || out.len % d || origin.len % d || coef.len % d
+        || columns < 1 || width < 1 || piece < 0 || piece > nb
+        || !checked_product(m, width, &values) || out.len / d != values
+        || origin.len / d != nb + 1
+        || !checked_product(nb + 1, width, &per_power)
+        || !checked_product(columns, per_power, &coefficients) || coef.len / d != coefficients) {
         PyErr_SetString(PyExc_ValueError, "evaluate_sorted: inconsistent array sizes");
         goto done;
     }

@@ -520,6 +520,23 @@ def test_compiled_evaluator_checks_its_arrays():
         native.evaluate_sorted(t, t.copy(), breaks, origin, coef.astype(np.float32).tobytes(), 0)
 
 
+@pytest.mark.parametrize("columns, width, coef_size", [
+    (4, 2**61 + 1, 12),  # 5 points x (2**61 + 1) x 8 bytes wraps around to 40 = out's size
+    (2**61 + 1, 1, 3),  # (2**61 + 1) x 3 pieces x 8 bytes wraps around to 24 = coef's size
+    (2**62, 2**62, 12),
+], ids=["width", "columns", "both"])
+def test_compiled_evaluator_size_check_cannot_overflow(columns, width, coef_size):
+    """Sizes whose product wraps around Py_ssize_t to the buffers' real sizes are
+    refused (they used to pass the check, and the process crashed)."""
+    native = _piecewise_cubic._native
+    if native is None:
+        sorted_path("compiled")
+    breaks, origin = np.array([0.0, 1.0]), np.zeros(3)
+    t, out = np.linspace(0, 1, 5), np.empty(5)
+    with pytest.raises(ValueError, match="inconsistent array sizes"):
+        native.evaluate_sorted(t, out, breaks, origin, np.zeros(coef_size), 0, columns, width, 0)
+
+
 @st.composite
 def sorted_queries(draw):
     x = np.unique(draw(st.lists(st.integers(-80, 80), min_size=2, max_size=40, unique=True))) / 8.0
