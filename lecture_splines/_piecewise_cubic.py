@@ -37,7 +37,15 @@ A subclass implements the protected interface (all of it is called from
 The layout of the table is private to this module (subclasses never see it):
 ``_table[power, piece]``, power-major so that every power is one contiguous column
 for the evaluator; piece 0 is the continuation left of a, pieces 1..n are S_0..S_{n-1},
-piece n + 1 the continuation right of b.
+piece n + 1 the point b alone and piece n + 2 the continuation right of b.
+
+Exact at the nodes: S(x_i) = y_i bit for bit. Each node x_0..x_{n-1} is the origin of
+its piece (s = 0, so S = a_i = y_i); b has a piece of its own (S_{n-1} re-expanded
+about b, constant term y_n, the derivatives the last piece's), since the last piece's
+sum a + b h + c h^2 + d h^3 at b may cancel badly (nodes 1e-15 apart: 2.875 for 3).
+The constant terms are the values y themselves, not values rescaled from the
+normalized units (which may have lost bits to underflow); where the table has to stay
+normalized and a value cannot be held there exactly, construction raises.
 
 Units: nothing depends on the scale of the data. x and y far from 1 (beyond 2^+-64)
 are divided by powers of two 2^ex ~ b - a and 2^ey ~ max |y| (exact), the spline is
@@ -105,7 +113,9 @@ class PiecewiseCubic:
         # Moderate scales (within 2^+-64) need no normalization: nothing can overflow
         # on the way there, and the numbers are the same, scaled (exact scalings).
         ex = _exponent(x[-1] / 2 - x[0] / 2) + 1  # (b - a itself may overflow)
-        ey = _exponent(max(float(y.max()), -float(y.min()), self._value_size(x, y)))
+        size = max(float(y.max()), -float(y.min()))
+        other = self._value_size(x, y)
+        ey = _exponent(max(size, other))
         ex, ey = (ex if abs(ex) > _MODERATE else 0), (ey if abs(ey) > _MODERATE else 0)
         self._units = ex, ey
         h = np.diff(times_pow2(x, -ex) if ex else x)
@@ -117,9 +127,13 @@ class PiecewiseCubic:
             delta /= h[wide]
             c = self._solve_second_derivatives(h, delta, ys)
             table = _table(h[wide], ys, delta, c)
-            left, right = self._continuation(tuple(table[:, 1]), tuple(table[:, -2]), h[-1])
+            left, right = self._continuation(tuple(table[:, 1]), tuple(table[:, -3]), h[-1])
             table[:, 0] = np.array(np.broadcast_arrays(*left))
             table[:, -1] = np.array(np.broadcast_arrays(*right))
+            _node_b(table, h[-1])
+        # S(x_i) = y_i exactly: the constant terms of the pieces that hold the nodes
+        # (and of the continuations, which start at a and b) are the values themselves.
+        table[0, :2], table[0, 2:-2], table[0, -2:] = ys[0], ys[1:-1], ys[-1]
         if not np.isfinite(table).all():
             i = int(np.argmin(h))
             raise ValueError(
@@ -141,13 +155,32 @@ class PiecewiseCubic:
                                for k in range(4))
             # (and headroom for the derivative tables, 3 d and 6 d)
             if lossless and np.abs(raw).max() < np.finfo(float).max / 8:
+                # (y itself, not y / 2^ey scaled back: that may have lost bits to underflow)
+                raw[0, :2], raw[0, 2:-2], raw[0, -2:] = y[0], y[1:-1], y[-1]
                 table, self._units = raw, None
+            elif not np.array_equal(times_pow2(ys, ey), y):
+                lost = times_pow2(ys, ey) != y
+                i = int(np.flatnonzero(lost if y.ndim == 1 else lost.any(axis=1))[0])
+                if other > size:  # (the clamped slopes set the scale)
+                    raise ValueError(
+                        f"{self._value_size_name}: {self._value_size_text()} are too large beside "
+                        f"the values y (max |y| = {size:g}) on [a, b] = [{x[0]:g}, {x[-1]:g}]: "
+                        f"the spline could not return y[{i}] = {y[i].tolist()!r} at x[{i}] exactly"
+                    )
+                j = int(np.argmin(h))
+                raise ValueError(
+                    f"y: the value y[{i}] = {y[i].tolist()!r} is too small beside max |y| = "
+                    f"{size:g} to be kept exactly with nodes as close as x[{j}] = "
+                    f"{float(x[j])!r} and x[{j + 1}] = {float(x[j + 1])!r}: the spline could not "
+                    f"return it at x[{i}]"
+                )
         table.flags.writeable = False
         self._table = table
-        self._origin = np.concatenate(([x[0]], x[:-1], [x[-1]]))
-        # Piece p (in the extended table) holds t iff p = #(breakpoints <= t): the
-        # last breakpoint is just above b so that S(b) comes from the last piece.
-        self._breaks = np.concatenate((x[:-1], [np.nextafter(x[-1], np.inf)]))
+        self._origin = np.concatenate(([x[0]], x, [x[-1]]))
+        # Piece p (in the extended table) holds t iff p = #(breakpoints <= t): b is a
+        # breakpoint and the last one is just above b, so that b has a piece of its
+        # own (S(b) = y_n exactly, the derivatives from the last piece).
+        self._breaks = np.concatenate((x, [np.nextafter(x[-1], np.inf)]))
         self._columns = {}
         self._stacks = {}  # number of columns -> all of them in one array (compiled path)
         self._buckets = None
@@ -162,10 +195,17 @@ class PiecewiseCubic:
         """``(left, right)``: S beyond a and b (see the module docstring)."""
         raise NotImplementedError(f"{type(self).__name__} must define _continuation")
 
+    #: The argument behind :meth:`_value_size`, for error messages.
+    _value_size_name = ""
+
     def _value_size(self, x, y) -> float:
         """Size of other data in units of y (clamped slopes times b - a), for the
         normalization of y; default 0 (max |y| alone)."""
         return 0.0
+
+    def _value_size_text(self) -> str:
+        """That argument's value as an error message shows it."""
+        return ""
 
     def _wrap_points(self, t):
         """The query points as evaluated; default: unchanged."""
@@ -194,7 +234,7 @@ class PiecewiseCubic:
         above ~1e100 against the values) some of these are not representable
         (inf or 0), while evaluation, which uses a normalized table, is exact.
         """
-        table = self._table[:, 1:-1]
+        table = self._table[:, 1:-2]
         if self._units is not None:
             ex, ey = self._units
             powers = np.arange(4).reshape((4,) + (1,) * (table.ndim - 1))
@@ -517,13 +557,25 @@ def _exponent(value: float) -> int:
 def _table(h, y, delta, c):
     """The extended table ``[power, piece]`` with pieces 1..n filled (a, b, d from c by
     the generated :func:`~lecture_splines.symbolic.natural.coefficient_formulas`);
-    ``h`` is already shaped against ``y``."""
+    ``h`` is already shaped against ``y``. Piece n + 1 (the point b) and pieces 0 and
+    n + 2 (the continuations) are filled by the caller."""
     n = delta.shape[0]
-    table = np.empty((4, n + 2) + y.shape[1:])
-    table[2, 1:-1] = c[:-1]
+    table = np.empty((4, n + 3) + y.shape[1:])
+    table[2, 1:-2] = c[:-1]
     coefficients = codegen.natural_coefficient_function()
-    table[0, 1:-1], table[1, 1:-1], table[3, 1:-1] = coefficients(h, y[:-1], delta, c[:-1], c[1:])
+    table[0, 1:-2], table[1, 1:-2], table[3, 1:-2] = coefficients(h, y[:-1], delta, c[:-1], c[1:])
     return table
+
+
+def _node_b(table, h):
+    """Piece n + 1 of ``table``, the point b alone: S_{n-1} re-expanded about b, with
+    the derivatives that Horner's rule gives at s = h_{n-1} (so the first, second and
+    third derivative at b are the last piece's, bit for bit, as before b had a piece
+    of its own). Its constant term, y_n, is set by the caller."""
+    _, b, c, d = table[:, -3]
+    table[1, -2] = ((d * 3) * h + c * 2) * h + b  # S'(b)
+    table[2, -2] = ((d * 6) * h + c * 2) / 2  # S''(b) / 2
+    table[3, -2] = d
 
 
 def check_data(x, y):

@@ -141,6 +141,11 @@ class CubicSpline(PiecewiseCubic):
     def _repr_extra(self):
         return f", bc={self.bc!r}"
 
+    _value_size_name = "slopes"
+
+    def _value_size_text(self):
+        return repr(np.asarray(self._slopes_given, dtype=float).tolist())
+
     def _value_size(self, x, y):
         """Clamped slopes count as values of size |s| (b - a) for the y units."""
         if self.bc != "clamped" or self._slopes_given is None:

@@ -378,3 +378,117 @@ def test_symbolic_shared_helpers_reject_bad_input():
         ec.solve_cubic_spline([0, 1, 2], [0, 1, 0], "clamped", (0.0, float("nan")))
     exact = ec.solve_cubic_spline([0, 0.5, 1], [0, 0.1, 0], "clamped", (0.1, 0)).coefficients
     assert all(isinstance(v, sp.Rational) for v in exact)  # 0.1 read as 1/10
+
+
+# --- exact at the nodes (issue 23) ---------------------------------------------------
+# An interpolating spline returns y_i at x_i exactly, b included, whatever the nodes'
+# spacing (nodes 1e-15 or one ulp apart make the last piece's sum at b cancel).
+
+def spline_of(bc, x, y, **kwargs):
+    return NaturalCubicSpline(x, y) if bc == "lecture" else CubicSpline(x, y, bc=bc, **kwargs)
+
+
+ALL_BC = ["lecture", *BC]
+
+
+@pytest.mark.parametrize("bc", ALL_BC)
+@pytest.mark.parametrize("x", [
+    [0.0, 1.0, 1.0 + 1e-15, 2.0],  # natural: S(b) was 2.875 (scipy 3.0625)
+    [0.0, 1.0, np.nextafter(1.0, 2.0), 2.0],  # clamped: S(b) was 2.5 (scipy 3)
+    [0.0, 1.0, 1.0 + 1e-15, 2.0, 3.0],  # natural: S(b) was 4.03125 (scipy too)
+    [0.0, 1.0, 2.0, np.nextafter(2.0, 3.0)],
+], ids=["1e-15", "1-ulp", "1e-15-inside", "1-ulp-at-b"])
+def test_exact_at_nodes_apart_by_almost_nothing(bc, x):
+    x = np.array(x)
+    y = np.arange(x.size, dtype=float)
+    if bc == "periodic":
+        y[-1] = y[0]
+    s = spline_of(bc, x, y)
+    assert np.array_equal(s(x), y)
+    assert np.array_equal(s(x[::-1]), y[::-1])  # (unsorted points: the other search)
+
+
+@pytest.mark.parametrize("bc", ALL_BC)
+def test_value_at_b_is_y_n_and_derivatives_come_from_the_last_piece(bc):
+    """S(b) = y_n exactly (it was y_n - 2.2e-16 for 140 of 200 random data); the
+    derivatives at b are the last piece's (left-sided, as scipy), and just beyond b
+    the continuation starts at y_n."""
+    rng = np.random.default_rng(23)
+    for _ in range(50):
+        x = np.sort(rng.uniform(0, 10, 20))
+        y = rng.normal(size=20)
+        if bc == "periodic":
+            y[-1] = y[0]
+        s = spline_of(bc, x, y)
+        assert s(x[-1]) == y[-1]
+        ref = si.CubicSpline(x, y, bc_type=SCIPY_BC.get(bc, "natural") if bc != "clamped"
+                             else ((1, 0.0), (1, 0.0)))
+        # (scipy's periodic spline takes the third derivative at b from the first piece)
+        for nu in (1, 2) if bc == "periodic" else (1, 2, 3):
+            np.testing.assert_allclose(s(x[-1], nu), ref(x[-1], nu), rtol=1e-9, atol=1e-9)
+        if bc != "periodic":
+            beyond = np.nextafter(x[-1], np.inf)
+            assert abs(s(beyond) - y[-1]) <= 4 * abs(s(x[-1], 1)) * (beyond - x[-1]) + 1e-300
+
+
+@pytest.mark.parametrize("bc", ALL_BC)
+@given(data=st.data())
+def test_property_exact_at_every_node_in_any_units(bc, data):
+    """S(x_i) = y_i bit for bit, for data at any scale and position (the fast path
+    for moderate data and the normalized one for extreme data alike)."""
+    x, y = data.draw(spline_data("periodic" if bc == "periodic" else "natural", min_n=1))
+    kx, ky = data.draw(st.integers(-300, 300)), data.draw(st.integers(-300, 300))
+    shift = data.draw(st.sampled_from([0.0, 1.0, -1e3]))
+    x = (x + shift) * 10.0**kx
+    # (no values 1e300 times smaller than others: those may be impossible to keep, and
+    # are refused; see test_values_too_small_to_keep_are_refused)
+    y = np.where(np.abs(y) < 1e-6, 0.0, y) * 10.0**ky
+    if bc == "periodic":
+        y[-1] = y[0]
+    assume_ok = np.all(np.diff(x) > 0)
+    if not assume_ok:
+        return
+    with np.errstate(over="ignore"):
+        kwargs = {"slopes": np.array([0.5, -1.0]) * 10.0**ky / 10.0**kx} if bc == "clamped" else {}
+    if bc == "clamped" and not np.isfinite(kwargs["slopes"]).all():
+        return
+    s = spline_of(bc, x, y, **kwargs)
+    assert np.array_equal(s(x), y)
+
+
+@pytest.mark.parametrize("bc", ["natural", "clamped", "not-a-knot"])
+def test_exact_at_nodes_with_values_of_every_size(bc):
+    """y spanning 1e300 to 1e-310: the values are normalized by 2^997 for the solve,
+    where 1e-300 underflows to 0; S(x_1) was 0."""
+    x = np.arange(4.0)
+    y = np.array([1e300, 1e-300, -3e-310, 2.0])
+    assert np.array_equal(CubicSpline(x, y, bc=bc)(x), y)
+
+
+@pytest.mark.parametrize("slope", [1e100, 1e200, 1e300, 1e305])
+def test_huge_clamped_slopes_exact_at_nodes(slope):
+    """Clamped slopes +-1e100 gave S(b) = 7.5e291 instead of y_n = -0.28."""
+    x = np.linspace(0, 3, 4)
+    y = np.array([0.1, 0.5, -1.0, -0.28])
+    s = CubicSpline(x, y, bc="clamped", slopes=(slope, -slope))
+    assert np.array_equal(s(x), y)
+    np.testing.assert_allclose(s(x[[0, -1]], 1), [slope, -slope], rtol=1e-12)
+
+
+def test_clamped_slopes_too_large_to_keep_the_values_are_refused():
+    """Slopes 1e308 on [0, 3] would put y below the smallest normal number in the
+    spline's units: a clear error naming slopes, not a curve that misses y."""
+    x = np.linspace(0, 3, 4)
+    y = np.array([0.1, 0.5, -1.0, -0.28])
+    with pytest.raises(ValueError, match=r"^slopes: \[1e\+308, -1e\+308\] are too large"):
+        CubicSpline(x, y, bc="clamped", slopes=(1e308, -1e308))
+
+
+def test_values_too_small_to_keep_are_refused():
+    """Nodes 1e-96 apart with values 1e20 keep the spline in normalized units, where
+    a value 1e323 times smaller than max |y| cannot be held: a clear error naming the
+    value and the closest nodes, not a spline that misses it."""
+    x = np.array([0.0, 1e-96, 2e-96, 3e-96])
+    y = np.array([4.94e-304, 1e20, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"^y: the value y\[0\] = 4\.94e-304 is too small .* x\[0\] = 0\.0 and x\[1\] = 1e-96"):
+        CubicSpline(x, y)
