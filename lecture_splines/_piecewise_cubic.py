@@ -105,7 +105,7 @@ class PiecewiseCubic:
     """
 
     def __init__(self, x, y):
-        x, y = check_data(x, y)
+        x, y, y_min, y_max = _check_data(x, y)
         self._x, self._y = x, y
         # Units: the spline is computed for x / 2^ex and y / 2^ey, with 2^ex ~ b - a
         # and 2^ey ~ max |y| (exact scalings), so nothing depends on the data's units:
@@ -113,7 +113,7 @@ class PiecewiseCubic:
         # Moderate scales (within 2^+-64) need no normalization: nothing can overflow
         # on the way there, and the numbers are the same, scaled (exact scalings).
         ex = _exponent(x[-1] / 2 - x[0] / 2) + 1  # (b - a itself may overflow)
-        size = max(float(y.max()), -float(y.min()))
+        size = max(y_max, -y_min)
         other = self._value_size(x, y)
         ey = _exponent(max(size, other))
         ex, ey = (ex if abs(ex) > _MODERATE else 0), (ey if abs(ey) > _MODERATE else 0)
@@ -128,13 +128,16 @@ class PiecewiseCubic:
             c = self._solve_second_derivatives(h, delta, ys)
             table = _table(h[wide], ys, delta, c)
             left, right = self._continuation(tuple(table[:, 1]), tuple(table[:, -3]), h[-1])
-            table[:, 0] = np.array(np.broadcast_arrays(*left))
-            table[:, -1] = np.array(np.broadcast_arrays(*right))
+            for k in range(4):
+                table[k, 0], table[k, -1] = left[k], right[k]
             _node_b(table, h[-1])
-        # S(x_i) = y_i exactly: the constant terms of the pieces that hold the nodes
-        # (and of the continuations, which start at a and b) are the values themselves.
-        table[0, :2], table[0, 2:-2], table[0, -2:] = ys[0], ys[1:-1], ys[-1]
-        if not np.isfinite(table).all():
+            # S(x_i) = y_i exactly: the constant terms of the pieces that hold the nodes
+            # (and of the continuations, which start at a and b) are the values themselves.
+            table[0, :2], table[0, 2:-2], table[0, -2:] = ys[0], ys[1:-1], ys[-1]
+            # One pass: a finite sum means finite coefficients (an inf or a NaN
+            # propagates); only a sum that overflows needs the elementwise check.
+            finite = np.isfinite(np.add.reduce(table, axis=None)) or np.isfinite(table).all()
+        if not finite:
             i = int(np.argmin(h))
             raise ValueError(
                 f"x: the nodes x[{i}] = {float(x[i])!r} and x[{i + 1}] = {float(x[i + 1])!r} are too close "
@@ -585,13 +588,23 @@ def check_data(x, y):
     nodes, not finite, not strictly increasing; y not of shape (n + 1,) or (n + 1, k)
     with k >= 1, not finite; non-real input.
     """
+    return _check_data(x, y)[:2]
+
+
+def _check_data(x, y):
+    """:func:`check_data`, and min y, max y (floats) as well.
+
+    The passes over the data are shared: strictly increasing x is finite when its
+    two ends are (a NaN fails every comparison); y is finite when its min and max
+    are (both propagate a NaN). Only bad data take the passes that name the entry.
+    """
     x = as_real_array(x, "x")
     if x.ndim != 1:
         raise ValueError(f"x must be a 1-D array of nodes, got shape {x.shape}")
     if x.size < 2:
         raise ValueError(f"x must have at least 2 nodes, got {x.size}")
-    check_finite(x, "x")
-    if not (x[1:] > x[:-1]).all():
+    if not (np.isfinite(x[0]) and np.isfinite(x[-1]) and (x[1:] > x[:-1]).all()):
+        check_finite(x, "x")
         check_strictly_increasing(x, "x")
     y = as_real_array(y, "y")
     if y.ndim not in (1, 2):
@@ -602,9 +615,11 @@ def check_data(x, y):
         )
     if y.ndim == 2 and y.shape[1] == 0:
         raise ValueError(f"y must have at least one column, got shape {y.shape}")
-    check_finite(y, "y")
+    y_min, y_max = float(y.min()), float(y.max())
+    if not (np.isfinite(y_min) and np.isfinite(y_max)):
+        check_finite(y, "y")
     x = np.array(x, dtype=float)
     y = np.array(y, dtype=float)
     x.flags.writeable = False
     y.flags.writeable = False
-    return x, y
+    return x, y, y_min, y_max

@@ -317,5 +317,7 @@ class NaturalCubicSpline(PiecewiseCubic):
 
 def _per_row(values, m):
     """A row quantity as shape (m,), whether generated as scalar, (m,) or (m, 1)."""
+    if type(values) is np.ndarray and values.shape == (m,) and values.dtype == float:
+        return values  # (the common case, without broadcast_to's overhead)
     values = np.asarray(values, dtype=float)
     return np.broadcast_to(values.reshape(values.shape[:1] or (1,)), (m,))
