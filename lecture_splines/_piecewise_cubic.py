@@ -61,7 +61,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import codegen
-from ._ppoly import derivative_coefficients
+from ._ppoly import bucket_table, derivative_coefficients, locate
 from ._validate import as_real_array, check_finite, check_nu, check_strictly_increasing, times_pow2
 
 try:  # the compiled sorted-points evaluator (setup.py; optional: without it, numpy)
@@ -467,50 +467,16 @@ class PiecewiseCubic:
             out += gather(col)
 
     def _locate(self, t):
-        """Extended-table piece of each point: #(breakpoints <= t), exactly.
-
-        Uniform buckets over [a, b]: bucket(t) = clip(floor((t - a) * scale)) is
-        monotone in t (each floating-point step is), so every breakpoint in a lower
-        bucket is <= t and every one in a higher bucket is > t. Starting from the count
-        of breakpoints below t's bucket, at most ``load`` comparisons with the
-        breakpoints inside the bucket finish the count. Same answer as
-        ``np.searchsorted(breaks, t, side="right")``, bit for bit.
-        """
+        """Extended-table piece of each point: #(breakpoints <= t), exactly
+        (:func:`lecture_splines._ppoly.locate`, the bucket search; same answer as
+        ``np.searchsorted(breaks, t, side="right")``, bit for bit)."""
         if self._buckets is None:
             self._buckets = self._bucket_table()
-        table = self._buckets
-        if table is False:  # clustered nodes
-            return np.searchsorted(self._breaks, t, side="right")
-        a, scale, top, start, padded, load = table
-        j = np.subtract(t, a)
-        j *= scale
-        piece = np.empty(t.size, dtype=np.intp)
-        np.clip(j, 0, top, out=piece, casting="unsafe")  # truncation = floor for j >= 0
-        np.take(start, piece, out=piece)
-        for _ in range(load):
-            piece += np.take(padded, piece) <= t
-        return piece
+        return locate(self._buckets, self._breaks, t)
 
     def _bucket_table(self):
-        breaks = self._breaks
-        a, b = self._x[0], self._x[-1]
-        count = _BUCKETS_PER_BREAKPOINT * breaks.size
-        scale = count / (b - a)
-        if not np.isfinite(scale) or scale <= 0:
-            return False
-        top = count - 1
-        # Exactly the operations _locate applies to the points (monotone map).
-        j = np.subtract(breaks, a)
-        j *= scale
-        bucket = np.empty(breaks.size, dtype=np.intp)
-        np.clip(j, 0, top, out=bucket, casting="unsafe")
-        per_bucket = np.bincount(bucket, minlength=count)
-        load = int(per_bucket.max())
-        if load > _MAX_BUCKET_LOAD:
-            return False
-        start = np.cumsum(per_bucket) - per_bucket
-        padded = np.append(breaks, np.inf)  # padded[p] = the next breakpoint not counted
-        return a, scale, top, start, padded, load
+        return bucket_table(self._breaks, self._x[0], self._x[-1],
+                            _BUCKETS_PER_BREAKPOINT, _MAX_BUCKET_LOAD)
 
 
 # From this many points per piece on (on average), sorted evaluation repeats the

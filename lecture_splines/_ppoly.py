@@ -64,3 +64,56 @@ def horner_rows(by_power: np.ndarray, piece: np.ndarray, s: np.ndarray) -> np.nd
         out *= s
         out += by_power[k].take(piece, axis=0)
     return out
+
+
+def bucket_table(breaks: np.ndarray, a: float, b: float, per_breakpoint: int = 4, max_load: int = 8):
+    """The table of :func:`locate` for sorted ``breaks`` in (about) [a, b], or False.
+
+    Uniform buckets over [a, b], ``per_breakpoint`` of them per breakpoint:
+    bucket(t) = clip(floor((t - a) * scale), 0, top). False (use np.searchsorted)
+    when [a, b] gives no finite positive scale, there are no breakpoints, or some
+    bucket holds more than ``max_load`` breakpoints (strongly clustered breakpoints).
+    """
+    count = per_breakpoint * breaks.size
+    if count == 0:
+        return False
+    scale = count / (b - a)
+    if not np.isfinite(scale) or scale <= 0:
+        return False
+    top = count - 1
+    # Exactly the operations locate applies to the points (monotone map).
+    j = np.subtract(breaks, a)
+    j *= scale
+    bucket = np.empty(breaks.size, dtype=np.intp)
+    np.clip(j, 0, top, out=bucket, casting="unsafe")
+    per_bucket = np.bincount(bucket, minlength=count)
+    load = int(per_bucket.max())
+    if load > max_load:
+        return False
+    start = np.cumsum(per_bucket) - per_bucket
+    padded = np.append(breaks, np.inf)  # padded[p] = the next breakpoint not counted
+    return a, scale, top, start, padded, load
+
+
+def locate(table, breaks: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """#(breaks <= t) for each (finite) point of the 1-D ``t``, exactly.
+
+    ``table`` from :func:`bucket_table`. Uniform buckets over [a, b]:
+    bucket(t) = clip(floor((t - a) * scale)) is monotone in t (each floating-point
+    step is), so every breakpoint in a lower bucket is <= t and every one in a
+    higher bucket is > t. Starting from the count of breakpoints below t's bucket,
+    at most ``load`` comparisons with the breakpoints inside the bucket finish the
+    count. Same answer as ``np.searchsorted(breaks, t, side="right")``, bit for bit,
+    in O(1) per point instead of a binary search's cache misses.
+    """
+    if table is False:
+        return np.searchsorted(breaks, t, side="right")
+    a, scale, top, start, padded, load = table
+    j = np.subtract(t, a)
+    j *= scale
+    piece = np.empty(t.size, dtype=np.intp)
+    np.clip(j, 0, top, out=piece, casting="unsafe")  # truncation = floor for j >= 0
+    np.take(start, piece, out=piece)
+    for _ in range(load):
+        piece += np.take(padded, piece) <= t
+    return piece

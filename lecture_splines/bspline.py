@@ -32,7 +32,7 @@ import numpy as np
 import scipy.sparse
 from scipy.linalg import get_lapack_funcs
 
-from ._ppoly import horner_rows, power_major
+from ._ppoly import bucket_table, horner_rows, locate, power_major
 from ._validate import (
     as_points,
     as_real_array,
@@ -526,6 +526,12 @@ def span_basis_table(knots, degree: int, normalized: bool = False):
 
 
 # ------------------------------------------------------------------- the curve
+# From this many parameters on, :meth:`BSplineCurve.curve` finds their spans by the
+# bucket search (_ppoly.locate; its table is built once per curve) rather than by
+# np.searchsorted, whose fewer calls win for small arrays.
+_BUCKET_SEARCH_FROM = 4096
+
+
 class BSplineCurve:
     """A B-spline curve C(u) = sum_i N_{i,p}(u) P_i (The NURBS Book, eq. 3.1).
 
@@ -590,6 +596,7 @@ class BSplineCurve:
         self._basis = basis  # (breaks, spans, table in t, span lengths), depends on the knots only
         self._coef = None
         self._dcoef = {}
+        self._buckets = None
 
     @classmethod
     def _trusted(cls, U, P, p, basis=None, **extra):
@@ -614,7 +621,9 @@ class BSplineCurve:
                 f"control_points must have {self.control_points.shape[0]} rows, "
                 f"got {P.shape[0]}"
             )
-        return BSplineCurve._trusted(self.knots, P.copy(), self.degree, self._basis)
+        new = BSplineCurve._trusted(self.knots, P.copy(), self.degree, self._basis)
+        new._buckets = self._buckets  # (depends on the knots only)
+        return new
 
     # The table is built on first use: interpolation and PIA iterations that only
     # need control points do not pay for it.
@@ -665,9 +674,11 @@ class BSplineCurve:
         """
         nu = check_int(nu, "nu", minimum=0)
         u = as_real_array(u, "u")
-        check_finite(u, "u")
         a, b = self.domain
-        _check_in_range(u, a, b)
+        # (u.min() >= a and u.max() <= b mean finite u: both propagate a NaN)
+        if u.size and not (u.min() >= a and u.max() <= b):
+            check_finite(u, "u")
+            _check_in_range(u, a, b)
         d = self.control_points.shape[1]
         if nu > self.degree:
             return np.zeros(u.shape + (d,))
@@ -676,7 +687,12 @@ class BSplineCurve:
             self._dcoef[nu] = _evaluation_table(self.local_coefficients, h, nu)
         table, in_s = self._dcoef[nu]
         flat = u.ravel()
-        piece = np.searchsorted(breaks[1:-1], flat, side="right")
+        if flat.size < _BUCKET_SEARCH_FROM:
+            piece = np.searchsorted(breaks[1:-1], flat, side="right")
+        else:  # the bucket search: O(1) per point, the same pieces bit for bit
+            if self._buckets is None:
+                self._buckets = bucket_table(breaks[1:-1], a, b)
+            piece = locate(self._buckets, breaks[1:-1], flat)
         t = flat - breaks.take(piece)
         if not in_s:
             t /= h.take(piece)

@@ -233,6 +233,38 @@ def test_span_basis_table_equals_basis_funs():
             np.testing.assert_allclose(values, basis_funs(i, x, 2, U), atol=1e-14)
 
 
+@pytest.mark.parametrize("knots", ["averaged", "multiple", "clustered"])
+def test_bucket_search_gives_the_same_curve_bit_for_bit(knots):
+    """Many parameters are located by the bucket search (_ppoly.locate), few by
+    np.searchsorted: the same spans, so the same numbers bit for bit, at the knots,
+    next to them, at both ends, with a knot of multiplicity 3 and with clustered
+    knots (where the bucket table gives way to np.searchsorted)."""
+    from lecture_splines import bspline
+
+    rng = np.random.default_rng(5)
+    if knots == "averaged":
+        c = interpolate_bspline(random_points(300, 2, seed=5), degree=3)
+    else:
+        inner = np.sort(rng.uniform(0, 1, 200))
+        if knots == "multiple":
+            inner[50] = inner[51] = inner[49]
+        else:
+            inner[100:180] = inner[100] + 1e-9 * np.arange(80)
+        U = np.r_[[0.0] * 4, inner, [1.0] * 4]
+        c = BSplineCurve(U, rng.normal(size=(U.size - 4, 2)), 3)
+    inside = c.knots[3:-3]
+    u = np.concatenate((inside, np.nextafter(inside, 2)[:-1], np.nextafter(inside, -1)[1:],
+                        rng.uniform(0, 1, 3 * bspline._BUCKET_SEARCH_FROM)))
+    u = rng.permutation(u)
+    small = bspline._BUCKET_SEARCH_FROM - 1
+    for nu in range(4):
+        by_buckets = c.curve(u, nu)
+        by_search = np.concatenate([c.curve(u[i : i + small], nu) for i in range(0, u.size, small)])
+        np.testing.assert_array_equal(by_buckets, by_search)
+    assert (c._buckets is False) == (knots == "clustered")
+    np.testing.assert_allclose(c.curve(u), BSpline(c.knots, c.control_points, 3)(u), rtol=1e-12, atol=1e-9)
+
+
 # ---------------------------------------------------------------- the curve API
 def test_curve_shapes_and_repr():
     c = interpolate_bspline(Q91)
