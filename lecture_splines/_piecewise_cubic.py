@@ -58,6 +58,8 @@ Tests: ``tests/test_natural.py`` (search, evaluation), ``tests/test_cubic_spline
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from . import codegen
@@ -118,12 +120,13 @@ class PiecewiseCubic:
         ey = _exponent(max(size, other))
         ex, ey = (ex if abs(ex) > _MODERATE else 0), (ey if abs(ey) > _MODERATE else 0)
         self._units = ex, ey
-        h = np.diff(times_pow2(x, -ex) if ex else x)
+        xs = times_pow2(x, -ex) if ex else x
+        h = xs[1:] - xs[:-1]  # (np.diff, without its wrapper)
         ys = times_pow2(y, -ey) if ey else y
         wide = (slice(None),) + (None,) * (y.ndim - 1)  # h against vector y
         # Overflow (nodes extremely close relative to [a, b]) is reported below.
         with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
-            delta = np.diff(ys, axis=0)
+            delta = ys[1:] - ys[:-1]
             delta /= h[wide]
             c = self._solve_second_derivatives(h, delta, ys)
             table = _table(h[wide], ys, delta, c)
@@ -520,7 +523,7 @@ def _count_below(t, keys, lo):
 
 def _exponent(value: float) -> int:
     """e with 2^(e-1) <= value < 2^e (0 for 0): dividing by 2^e is exact."""
-    return int(np.frexp(value)[1]) if value > 0 else 0
+    return math.frexp(value)[1] if value > 0 else 0  # (math: a tenth of np.frexp's cost)
 
 
 def _table(h, y, delta, c):

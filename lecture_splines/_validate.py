@@ -27,6 +27,8 @@ __all__ = [
 
 def as_real_array(value, name: str) -> np.ndarray:
     """``value`` as a float array; TypeError for anything that is not real numbers."""
+    if type(value) is np.ndarray and value.dtype == _F64:
+        return value  # (what the checks below would return, without their cost)
     try:
         arr = np.asarray(value)
     except Exception as exc:  # ragged lists and the like
@@ -38,6 +40,9 @@ def as_real_array(value, name: str) -> np.ndarray:
     if np.iscomplexobj(arr):
         raise TypeError(f"{name} must be real, got complex values")
     return arr.astype(float, copy=False)
+
+
+_F64 = np.dtype(np.float64)
 
 
 def check_finite(arr: np.ndarray, name: str) -> None:
