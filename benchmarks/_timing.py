@@ -24,7 +24,13 @@ class Row:
         return self.ours / self.peer
 
     def line(self) -> str:
-        goal = "" if self.target is None else f"  target <= {self.target:g}x  {'ok' if self.ratio <= self.target else 'MISSED'}"
+        goal = ""
+        if self.target is not None:
+            verdict = "ok" if self.ratio <= self.target else "MISSED"
+            if self.target < 0.1:  # a speed-up target: "N x faster" reads better than 0.004x
+                goal = f"  {1 / self.ratio:.0f}x faster, target >= {1 / self.target:g}x  {verdict}"
+            else:
+                goal = f"  target <= {self.target:g}x  {verdict}"
         return (
             f"{self.case:<55s} ours {self.ours * 1e3:9.3f} ms  {self.peer_name} "
             f"{self.peer * 1e3:9.3f} ms  ratio {self.ratio:7.3f}x{goal}"

@@ -5,6 +5,9 @@
   (so scipy does less work than we do);
 - evaluation of a 1e3-control-point cubic at 1e5 random u against scipy's BSpline;
 - geomdl (pure Python) at n = 200: interpolation and evaluation.
+
+Targets (issue 23): interpolation <= 0.8x scipy at n = 100 and 1e4, evaluation
+<= 0.4x, interpolation >= 1000x faster than geomdl.
 """
 from __future__ import annotations
 
@@ -32,7 +35,7 @@ def run():
             lambda: interpolate_bspline(Q, degree=3),
             lambda: make_interp_spline(u, Q, k=3, t=U),
             "scipy make_interp_spline",
-            target=1.25,
+            target=0.8,
         )
 
     rng = np.random.default_rng(1)
@@ -45,7 +48,7 @@ def run():
         lambda: c.curve(x),
         lambda: ref(x),
         "scipy BSpline",
-        target=1.0,
+        target=0.4,
     )
     yield compare(
         "evaluate 1e3 control points at 1e5 random u, nu = 1",
@@ -66,7 +69,7 @@ def run():
         lambda: interpolate_bspline(Q, degree=3),
         lambda: fitting.interpolate_curve(Ql, 3),
         "geomdl",
-        target=0.01,
+        target=0.001,
         repeat=3,
     )
     c = interpolate_bspline(Q, degree=3)

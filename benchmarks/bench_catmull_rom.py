@@ -28,7 +28,7 @@ def run():
         lambda: ours(t),
         lambda: peer.evaluate(t),
         "splines",
-        target=0.01,
+        target=1 / 250,  # issue 23: >= 250x faster
         repeat=3,
     )
     yield compare(

@@ -1,6 +1,6 @@
 """Natural cubic spline against scipy CubicSpline(bc_type="natural"), side by side.
 
-Construction at n = 1e3 and 1e5 nodes (targets <= 1.0x), evaluation at 1e6 random
+Construction at n = 1e3 and 1e5 nodes (target <= 0.5x, issue 23), evaluation at 1e6 random
 points (<= 1.0x) and at 1e6 sorted points, as a plot asks: target <= 1.0x also for
 sorted points with n = 1e5 nodes (issue 11). Sorted points are evaluated by the
 compiled ``lecture_splines._sorted_eval`` when it is built (setup.py), else by the
@@ -48,7 +48,7 @@ def run():
                 lambda: NaturalCubicSpline(x, y),
                 lambda: CubicSpline(x, y, bc_type="natural"),
                 "scipy",
-                target=1.0,
+                target=0.5,
             )
             ours = NaturalCubicSpline(x, y)
             peer = CubicSpline(x, y, bc_type="natural")
