@@ -159,9 +159,6 @@ def times_pow2(a, k: int, out=None):
 # Squared chord lengths within [_TINY2, _HUGE2] neither underflowed nor overflowed
 # (with margin for the sum over coordinates): the plain formula is exact enough.
 _TINY2, _HUGE2 = 2.0**-960, 2.0**960
-# Points within +-_SAFE have differences below 2^478 and squared chord lengths (up to
-# 2^60 coordinates) below 2^1016: nothing can overflow, so no check is needed.
-_SAFE = 2.0**477
 
 
 def chord_lengths(points: np.ndarray):
@@ -175,18 +172,11 @@ def chord_lengths(points: np.ndarray):
     (as np.hypot does), so that no square underflows. d[k - 1] is 0 exactly when
     the two points are equal (up to differences below 2^-1074 of max |p|).
     """
-    if points.size and max(points.max(), -points.min()) <= _SAFE:
-        # (the common case: no square can overflow, so no errstate is needed)
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         dP = points[1:] - points[:-1]
         d = _squared_norms(dP)
-        if d.size == 0 or _TINY2 <= d.min():
+        if d.size == 0 or (_TINY2 <= d.min() and d.max() <= _HUGE2):
             return np.sqrt(d, out=d), 0
-    else:
-        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
-            dP = points[1:] - points[:-1]
-            d = _squared_norms(dP)
-            if d.size == 0 or (_TINY2 <= d.min() and d.max() <= _HUGE2):
-                return np.sqrt(d, out=d), 0
     e = exponent(float(np.max(np.abs(points))))
     dP = np.ldexp(points[1:], -e) - np.ldexp(points[:-1], -e)
     eb = np.frexp(np.max(np.abs(dP), axis=1))[1]  # per chord: its largest component

@@ -878,16 +878,6 @@ def interpolate_bspline(points, degree: int = 3, parameterization: str = "chord"
     )
 
 
-_SCATTER: dict[tuple[int, int], np.ndarray] = {}
-
-
-def _scatter_offsets(p, L):
-    # r (L - 1) for r = 0..p, as a column (the band storage's shift from row r to r + 1)
-    if (p, L) not in _SCATTER:
-        _SCATTER[p, L] = (np.arange(p + 1) * (L - 1))[:, None]
-    return _SCATTER[p, L]
-
-
 def _solve_collocation(u, U, p, Q):
     """Control points of the square system N P = Q for averaged knots, p >= 2.
 
@@ -910,11 +900,8 @@ def _solve_collocation(u, U, p, Q):
     # i.e. flat[col (L - 1) + k + 2 lo] with col = spans - p + r
     spans *= L - 1
     spans += np.arange(2 * lo + 1 - p * (L - 1), 2 * lo + n - p * (L - 1))
-    if n * p <= 4096:  # small: one 2-D scatter (fewest calls)
-        flat[spans + _scatter_offsets(p, L)] = B
-    else:
-        for r in range(p + 1):  # one shifted 1-D scatter per r: no 2-D index array
-            flat[r * (L - 1) :][spans] = B[r]
+    for r in range(p + 1):  # one shifted 1-D scatter per r: no 2-D index array
+        flat[r * (L - 1) :][spans] = B[r]
     flat[2 * lo] = flat[n * L + 2 * lo] = 1.0
     _, _, P, info = _gbsv(lo, up, ab, Q, overwrite_ab=True, overwrite_b=False)
     if info != 0:  # averaged knots satisfy Schoenberg-Whitney: not expected
