@@ -136,7 +136,7 @@ class PiecewiseCubic:
             _node_b(table, h[-1])
             # S(x_i) = y_i exactly: the constant terms of the pieces that hold the nodes
             # (and of the continuations, which start at a and b) are the values themselves.
-            table[0, :2], table[0, 2:-2], table[0, -2:] = ys[0], ys[1:-1], ys[-1]
+            table[0, -2:] = ys[-1]  # (pieces 0..n already hold y_0..y_{n-1}: a_i = y_i)
             # One pass: a finite sum means finite coefficients (an inf or a NaN
             # propagates); only a sum that overflows needs the elementwise check.
             finite = np.isfinite(np.add.reduce(table, axis=None)) or np.isfinite(table).all()
