@@ -37,24 +37,34 @@ $(STAMP): pyproject.toml setup.py lecture_splines/_sorted_eval.c jupyterlab/over
 	@touch $(STAMP)
 
 # Decks: jupyterlab-slideshow (notebook toolbar button / "Start Deck"); see README.
-lab: $(STAMP)
-	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 --port=$(PORT) \
+# A clean start (lecture_splines/_lab.py): JupyterLab's workspaces and user settings
+# live in this clone (.venv/lab/, ignored by git), the saved workspace is dropped and a
+# deck left presenting is switched off, so Lab opens at the course map every time.
+LAB_STATE      := $(VENV)/lab
+LAB_WORKSPACES := $(LAB_STATE)/workspaces
+LAB_SETTINGS   := $(LAB_STATE)/user-settings
+LAB_CMD := $(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 --port=$(PORT) \
 	  $$( [ "$$(id -u)" = 0 ] && echo --allow-root )
+lab: $(STAMP)
+	$(BIN)/python -m lecture_splines._lab $(LAB_SETTINGS) $(LAB_WORKSPACES)
+	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(LAB_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(LAB_WORKSPACES) \
+	  $(LAB_CMD) --LabApp.default_url=/lab/tree/00_index.ipynb
 
 # The Polish edition: JupyterLab's own interface in Polish (language pack
 # jupyterlab-language-pack-pl-PL, installed into .venv on first use; its own settings
 # folder, so `make lab` stays English), figures and feedback in Polish
 # (LECTURE_SPLINES_LANG=pl), opened at the Polish course map notebooks/pl/00_index.ipynb.
 PL_SETTINGS := $(VENV)/share/jupyter/lab/user-settings-pl
+PL_WORKSPACES := $(LAB_STATE)/workspaces-pl
 lab-pl: $(STAMP)
 	@$(BIN)/python -c "import jupyterlab_language_pack_pl_PL" 2>/dev/null || \
 	  if [ "$(USE_UV)" = 1 ]; then VIRTUAL_ENV=$(CURDIR)/$(VENV) uv pip install 'jupyterlab-language-pack-pl-PL>=4.0'; \
 	  else $(BIN)/python -m pip install 'jupyterlab-language-pack-pl-PL>=4.0'; fi
 	@mkdir -p $(PL_SETTINGS)/@jupyterlab/translation-extension
 	@echo '{"locale": "pl_PL"}' > $(PL_SETTINGS)/@jupyterlab/translation-extension/plugin.jupyterlab-settings
-	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(PL_SETTINGS) LECTURE_SPLINES_LANG=pl \
-	  $(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 --port=$(PORT) \
-	  --LabApp.default_url=/lab/tree/pl/00_index.ipynb $$( [ "$$(id -u)" = 0 ] && echo --allow-root )
+	$(BIN)/python -m lecture_splines._lab $(PL_SETTINGS) $(PL_WORKSPACES)
+	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(PL_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(PL_WORKSPACES) \
+	  LECTURE_SPLINES_LANG=pl $(LAB_CMD) --LabApp.default_url=/lab/tree/pl/00_index.ipynb
 
 # Unit, property, doctest and browser tests, then the notebooks' stored outputs (nbval).
 test: $(STAMP)
