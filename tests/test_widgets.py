@@ -403,13 +403,90 @@ def test_degenerate_point_edits_on_curves(name, interactive):
     same_objects(before, ui)
 
 
-def test_too_few_points_message_names_the_degree():
+def test_bspline_degrees_the_points_cannot_support_are_off():
     ui = bspline_interpolation_ui(interactive=False)
+    slider = ui.controls["degree"]
+    assert (slider.min, slider.max, slider.value) == (1, 5, 3) and ui.degree_note.value == ""
+    slider.value = 5
     while len(ui.points) > 3:
         ui.remove_point()
-    assert "more than degree = 3" in ui.message
-    ui.controls["degree"].value = 2
-    assert ui.message == "" and check_state(ui) is not None
+        check_state(ui)
+    # 3 points: degree 2 at most; the slider offers 1..2 and the note says why
+    assert (slider.max, slider.value) == (2, 2) and ui.message == ""
+    assert "at least p + 1 points (3 here)" in ui.degree_note.value and "above 2" in ui.degree_note.value
+    assert "degree p = 2" in ui.caption.value and check_state(ui) is not None
+    ui.remove_point()
+    assert (slider.max, slider.value, slider.disabled) == (1, 1, True)  # nothing to choose
+    ui.remove_point()  # one point: no degree is possible
+    assert slider.disabled and "more than degree = 1" in ui.message and check_state(ui) is None
+    while len(ui.points) < 7:
+        ui.add_point()
+        check_state(ui)
+    # enough points again: the degree asked for (5) comes back, the note goes
+    assert (slider.max, slider.value, slider.disabled) == (5, 5, False) and ui.degree_note.value == ""
+    ui.reset()
+    assert slider.value == 5 and check_state(ui) is not None
+
+
+def test_bspline_degree_note_is_beside_the_slider():
+    ui = bspline_interpolation_ui(points=[(0, 0), (1, 1), (2, 0)], degree=3, interactive=False)
+    assert ui.controls["degree"].value == 2 and ui.message == ""  # lowered, not an error
+    assert "ls-note-degree" in ui.degree_note._dom_classes
+    assert ui.degree_note in ui._top.children[0].children
+    assert ui.controls["degree"] in ui._top.children[0].children
+
+
+def view_box(ui):
+    (x0, x1), (y0, y1) = ui.ax.get_xlim(), ui.ax.get_ylim()
+    return np.array([x0, y0]), np.array([x1, y1])
+
+
+def assert_fitted(ui):
+    """Data and control points inside the view, filling at least 70 % of it each way."""
+    content = np.vstack([ui.points, ui.state.curve.control_points])
+    lo, hi = view_box(ui)
+    assert (content >= lo).all() and (content <= hi).all(), (content, lo, hi)
+    used = (content.max(axis=0) - content.min(axis=0)) / (hi - lo)
+    assert (used >= 0.7).all(), used
+
+
+@pytest.mark.parametrize("interactive", MODES)
+def test_bspline_view_fits_data_and_control_points_at_every_edit(interactive):
+    ui = bspline_interpolation_ui(interactive=interactive)
+    assert_fitted(ui)
+    for degree in (5, 4, 2, 1, 3):
+        ui.controls["degree"].value = degree
+        assert_fitted(ui)
+    for parameterization in ("uniform", "centripetal", "chord"):
+        ui.controls["parameterization"].value = parameterization
+        assert_fitted(ui)
+    ui.controls["degree"].value = 5
+    ui.drag(2, (2.0, 6.0))  # pulls the control points far out (P_2 above 6, below -6)
+    assert ui.state.curve.control_points[:, 1].max() > 6
+    assert_fitted(ui)
+    ui.drag(2, (3.0, 3.0))  # back: the view shrinks again
+    assert_fitted(ui)
+    ui.remove_point()
+    assert_fitted(ui)
+    ui.add_point()
+    assert_fitted(ui)
+    check_state(ui)
+
+
+@pytest.mark.skipif(not ipympl_available(), reason="needs ipympl")
+def test_bspline_view_stays_fixed_while_a_point_is_dragged():
+    from matplotlib.backend_bases import MouseEvent
+
+    ui = bspline_interpolation_ui()
+    ui.controls["degree"].value = 5
+    before = view_box(ui)
+    x, y = ui.ax.transData.transform(ui.points[2])
+    ui._on_press(MouseEvent("button_press_event", ui.canvas, x, y, button=1))
+    x2, y2 = ui.ax.transData.transform((2.0, 6.0))
+    ui._on_motion(MouseEvent("motion_notify_event", ui.canvas, x2, y2, button=1))
+    np.testing.assert_array_equal(view_box(ui), before)  # the pixel mapping stays valid
+    ui._on_release(MouseEvent("button_release_event", ui.canvas, x2, y2, button=1))
+    assert_fitted(ui)
 
 
 @pytest.mark.parametrize("interactive", MODES)

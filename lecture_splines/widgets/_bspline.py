@@ -17,6 +17,10 @@ from ._core import PointEditor
 
 DEGREES = (1, 5)
 SAMPLES = 301
+#: margin around the data and control points, as a fraction of their larger extent
+VIEW_PAD = 0.06
+#: the view is fitted again when the data and control points fill less of it than this
+REFIT_BELOW = 0.7
 BASIS_COLORS = style.BASIS_COLORS
 #: how a parameterization (its name in the code, the dropdown's value) is shown
 PARAMETERIZATION_LABELS = {
@@ -43,13 +47,24 @@ class BSplineInterpolationUI(PointEditor):
 
     title = N_("B-spline interpolation")
     height_ratios = (2.3, 1)
+    view_pad = VIEW_PAD
+    # x and y scaled apart, so that the data and the control points fill the panel
+    # (with equal scales a degree-5 polygon, as tall as wide, left two thirds empty)
+    equal_aspect = False
 
     def __init__(self, points=None, *, degree=3, parameterization="chord", show_polygon=True,
                  show_knots=True, show_basis=True, **kw):
         self._degree0 = check_int(degree, "degree", minimum=1)
         self._param0 = check_choice(parameterization, "parameterization", _bs.PARAMETERIZATIONS)
         self._shows0 = (bool(show_polygon), bool(show_knots), bool(show_basis))
+        self._wanted_degree = self._degree0  # the degree asked for; fewer points may lower it
+        # the note beside the degree slider when the points allow only low degrees
+        self.degree_note = w.HTML(value="")
+        self.degree_note.add_class("ls-note-degree")
         super().__init__(LECTURE_POINTS if points is None else points, **kw)
+        self._top.children[0].children += (self.degree_note,)  # beside the degree slider
+        self._sync_degree()
+        self.update(full=self._set_view())
 
     def _build(self):
         c = self.controls
@@ -76,6 +91,65 @@ class BSplineInterpolationUI(PointEditor):
                    **style.kw("knots", ls="-", marker="none", lw=1.4, label="_knots"))
         self._line(bax, "param_ticks", lambda: c["basis"].value,
                    **style.kw("params", ms=10, label="_params"))
+
+    # ------------------------------------------------------------ degree
+    def max_degree(self) -> int:
+        """The highest degree the points support: degree p needs at least p + 1 points."""
+        return len(self._points) - 1
+
+    def _sync_degree(self):
+        """Slider range 1..min(5, m - 1): degrees the points cannot support are not
+        offered, the note says why; the degree asked for comes back with more points."""
+        slider, top = self.controls["degree"], max(DEGREES[1], self._degree0)
+        m, p_max = len(self._points), min(self.max_degree(), top)
+        self._suspend += 1
+        try:
+            slider.max = max(p_max, DEGREES[0])
+            slider.value = max(min(self._wanted_degree, p_max), DEGREES[0])
+            slider.disabled = p_max <= DEGREES[0]
+        finally:
+            self._suspend -= 1
+        if p_max >= top:
+            self.degree_note.value = ""
+        else:
+            # TRANSLATORS: beside the degree slider; {m} is the number of data points
+            text = _("degree p needs at least p + 1 points ({m} here): degrees above {p} are off").format(
+                m=m, p=max(p_max, 0))
+            self.degree_note.value = f'<span class="ls-note">{text}</span>'
+
+    def _points_changed(self):
+        self._sync_degree()
+
+    def _control_changed(self, name):
+        if name == "degree":
+            self._wanted_degree = self.controls["degree"].value
+        super()._control_changed(name)
+
+    # -------------------------------------------------------------- view
+    def _view_content(self):
+        """The data points and the control points of their curve: what the view shows."""
+        c = self.controls
+        try:
+            with np.errstate(all="ignore"):
+                curve = _bs.interpolate_bspline(self._points, degree=c["degree"].value,
+                                                parameterization=c["parameterization"].value)
+            P = curve.control_points
+        except Exception:  # noqa: BLE001 - an invalid state shows the data points only
+            return self._points
+        return np.vstack([self._points, P[np.isfinite(P).all(axis=1)]])
+
+    def _out_of_view(self):
+        """After every edit (not while a point is dragged) the view is fitted again
+        when a data or control point left it or they fill less than ``REFIT_BELOW`` of
+        it either way: none clipped, no empty part of the figure; a small change keeps
+        the view (and redraws in a few ms, without a full draw)."""
+        content = self._view_content()
+        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
+        lo, hi = np.array([x0, y0]), np.array([x1, y1])
+        if (content < lo).any() or (content > hi).any():
+            return True
+        used = (content.max(axis=0) - content.min(axis=0)) / (hi - lo)
+        return bool((used < REFIT_BELOW).any())
 
     def _compute(self):
         c = self.controls

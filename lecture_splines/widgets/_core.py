@@ -175,6 +175,7 @@ class PointEditor:
     min_points = 1  # never remove below this; fewer than the math needs shows a message
     height_ratios = None  # e.g. (2.2, 1) for a second axes below
     equal_aspect = True
+    view_pad = None  # margin as a fraction of the larger extent (None: the default margins)
 
     def __init__(self, points, *, interactive=None, show_previous=False, figsize=FIGSIZE, dpi=DPI):
         P = as_points(points, "points", min_count=self.min_points)
@@ -273,12 +274,19 @@ class PointEditor:
         j = int(np.argmax(chords))
         return j + 1, (P[j] + P[j + 1]) / 2
 
+    def _view_content(self):
+        """The points the view must show (a hook: a demo may add its control points)."""
+        return self._points
+
     def _view_limits(self):
         """(xlim, ylim) that show all points with a margin (equal scales if asked)."""
-        P = self._points
+        P = self._view_content()
         lo, hi = P.min(axis=0), P.max(axis=0)
         span = hi - lo
-        pad = np.maximum(0.2 * span.max(), 0.5) if self.equal_aspect else np.maximum(0.15 * span, 0.25)
+        if self.view_pad is not None:
+            pad = np.maximum(self.view_pad * (span.max() if self.equal_aspect else span), 0.25)
+        else:
+            pad = np.maximum(0.2 * span.max(), 0.5) if self.equal_aspect else np.maximum(0.15 * span, 0.25)
         lo, hi = lo - pad, hi + pad
         if self.equal_aspect:
             pos = self.ax.get_position()
