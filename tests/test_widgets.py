@@ -111,19 +111,33 @@ def _reference(ui, P):
         return out
     # natural spline (end_conditions_ui: CubicSpline with the chosen bc)
     x, y = P[:, 0], P[:, 1]
-    if "bc" in c:
-        # clamped: f' by a central difference, step 2e-6 (typed here independently)
-        fx, h = FUNCTIONS[c["f"]][1], 2e-6
-        slopes = (fx(x[[0, -1]] + h) - fx(x[[0, -1]] - h)) / (2 * h)
-        s = CubicSpline(x, y, c["bc"], **({"slopes": slopes} if c["bc"] == "clamped" else {}))
-    else:
-        s = NaturalCubicSpline(x, y)
+
+    def spline(x, y):
+        if "bc" in c:
+            # clamped: f' by a central difference, step 2e-6 (typed here independently)
+            fx, h = FUNCTIONS[c["f"]][1], 2e-6
+            slopes = (fx(x[[0, -1]] + h) - fx(x[[0, -1]] - h)) / (2 * h)
+            return CubicSpline(x, y, c["bc"], **({"slopes": slopes} if c["bc"] == "clamped" else {}))
+        return NaturalCubicSpline(x, y)
+
+    s = spline(x, y)
     x_in = np.linspace(x[0], x[-1], 301)
     f = FUNCTIONS[c["f"]][1]
     lo, hi = ui.ax.get_xlim()
     left, right = np.linspace(min(lo, x[0]), x[0], 41), np.linspace(x[-1], max(hi, x[-1]), 41)
     xg = np.concatenate([left[:-1], x_in, right[1:]]) if c["beyond"] else x_in
-    return {
+    extra = {}
+    if c.get("change"):  # max |S - S_before| on each piece, 33 points a piece, ends included
+        before = ui._previous_points
+        try:
+            s0 = spline(before[:, 0], before[:, 1])
+        except ValueError:
+            s0 = None
+        per_piece = [np.max(np.abs(s(t) - s0(t))) if s0 is not None else np.nan
+                     for t in (np.linspace(x[i], x[i + 1], 33) for i in range(len(x) - 1))]
+        per_piece = [v if v > 0 else np.nan for v in per_piece]
+        extra["change"] = (x, per_piece + per_piece[-1:])
+    return extra | {
         "S": (x_in, s(x_in)),
         "S_beyond": (np.r_[left, np.nan, right], np.r_[s(left), np.nan, s(right)]),
         "error": (x_in, f(x_in) - s(x_in)),  # on [a, b] only
@@ -266,7 +280,7 @@ def test_default_captions():
     assert bspline_interpolation_ui(interactive=False).caption.value.startswith(
         "degree p = 3 · parameterization = chord · 11 knots")
     assert natural_spline_ui(interactive=False).caption.value.startswith(
-        "f = sin · n = 8 · nodes = uniform · show = f, f − S · beyond on · drag = y · max|f − S| = ")
+        "f = sin · n = 8 · nodes = uniform · show = f, f − S · beyond on · drag = y · change on · max|f − S| = ")
 
 
 @pytest.mark.parametrize("interactive", MODES)
@@ -487,6 +501,79 @@ def test_bspline_view_stays_fixed_while_a_point_is_dragged():
     np.testing.assert_array_equal(view_box(ui), before)  # the pixel mapping stays valid
     ui._on_release(MouseEvent("button_release_event", ui.canvas, x2, y2, button=1))
     assert_fitted(ui)
+
+
+@pytest.mark.parametrize("interactive", MODES)
+def test_natural_change_panel_shows_global_control_on_a_log_scale(interactive):
+    ui = natural_spline_ui(interactive=interactive)
+    cax, line = ui.change_ax, ui.artists["change"]
+    assert cax.get_yscale() == "log" and cax.get_visible() and line.axes is cax
+    assert line.get_visible() and np.isnan(line.get_ydata()).all()  # no edit yet: nothing changed
+    # the panel is under the other two, on the same x range
+    top, middle, bottom = (a.get_position() for a in (ui.ax, ui.axes[1], cax))
+    assert top.y0 > middle.y1 and middle.y0 > bottom.y1 and bottom.y0 > 0
+    assert cax.get_xlim() == ui.ax.get_xlim()
+    before = snapshot(ui)
+    ui.drag(3, (ui.points[3, 0], ui.points[3, 1] + 0.5))
+    ref = check_state(ui)  # the panel shows max |S - S_before| per piece (reference)
+    change = np.asarray(ref["change"][1][:-1])
+    assert (change > 0).all()  # every piece changed: global control
+    # the two pieces at node 3 change by 0.5 (the move); away from it the change falls on
+    # both sides, piece by piece, by about 2 - sqrt 3
+    np.testing.assert_allclose(change[2:4], 0.5)
+    assert (np.diff(change[3:]) < 0).all() and (np.diff(change[:3]) > 0).all()
+    assert 0.15 < change[-1] / change[-2] < 0.45
+    lo, hi = cax.get_ylim()
+    assert lo < change.min() and change.max() < hi  # every piece on the axis
+    same_objects(before, ui)
+    # while the panel is on, a drag redraws it live (mouse moves: the same artist)
+    ui.controls["drag"].value = "xy"
+    ui.drag(5, ui.points[5] + (0.05, -0.3))
+    check_state(ui)
+    ui.controls["change"].value = False
+    assert not cax.get_visible() and "change off" in ui.caption.value
+    assert ui.ax.get_position().bounds == before[0].axes[0].get_position().bounds
+    np.testing.assert_allclose(ui.axes[1].get_position().y0, ui._positions[False][1].y0)
+    check_state(ui)
+    ui.controls["change"].value = True
+    assert cax.get_visible() and "change on" in ui.caption.value
+    check_state(ui)
+    same_objects(before, ui)
+
+
+def test_natural_change_panel_off_and_end_conditions_without_it():
+    ui = natural_spline_ui(show_change=False, interactive=False)
+    assert not ui.change_ax.get_visible() and "change off" in ui.caption.value
+    np.testing.assert_allclose(ui.ax.get_position().bounds, ui._positions[False][0].bounds)
+    ef = end_conditions_ui(interactive=False)
+    assert ef.controls["change"].value is False and not ef.change_ax.get_visible()
+    ef.controls["change"].value = True
+    ef.drag(2, ef.points[2] + (0, 0.3))
+    assert ef.change_ax.get_visible() and np.isfinite(ef.artists["change"].get_ydata()).any()
+
+
+@pytest.mark.skipif(not ipympl_available(), reason="needs ipympl")
+def test_natural_change_panel_adds_no_full_draw_while_dragging(monkeypatch):
+    """The change is one more artist's data: a mouse move blits, as without the panel."""
+    from matplotlib.backend_bases import MouseEvent
+
+    def full_draws(show_change):
+        ui = natural_spline_ui(show_change=show_change)
+        ui.canvas.draw()
+        count = []
+        monkeypatch.setattr(ui.canvas, "draw", lambda *a, **k: count.append(1))
+        x, y = ui.ax.transData.transform(ui.points[3])
+        ui._on_press(MouseEvent("button_press_event", ui.canvas, x, y, button=1))
+        for k in range(1, 15):
+            ui._on_motion(MouseEvent("motion_notify_event", ui.canvas, x, y + 2 * k, button=1))
+        data = ui.artists["change"].get_ydata().copy()
+        ui._on_release(MouseEvent("button_release_event", ui.canvas, x, y + 30, button=1))
+        return len(count), data
+
+    with_panel, data = full_draws(True)
+    without, _ = full_draws(False)
+    assert with_panel == without
+    assert np.isfinite(data).all()  # live: the panel had the change before the release
 
 
 @pytest.mark.parametrize("interactive", MODES)

@@ -133,6 +133,7 @@ class EndConditionsUI(NaturalSplineUI):
     """See :func:`end_conditions_ui`."""
 
     title = "cubic spline: end conditions"
+    show_change_default = False  # the change panel is the natural spline's lesson
 
     def __init__(self, *, bc="not-a-knot", **kw):
         self._bc0 = check_choice(bc, "bc", BC)

@@ -5,14 +5,16 @@ from types import SimpleNamespace
 
 import ipywidgets as w
 import numpy as np
+from matplotlib.gridspec import GridSpec
 from matplotlib.patches import Rectangle
+from matplotlib.ticker import LogLocator, NullLocator
 
 from .. import natural as _nat
 from .. import style
 from .._validate import check_choice, check_int
 from ..i18n import N_
 from ..i18n import gettext as _
-from ._core import PointEditor
+from ._core import MARGINS, PointEditor
 
 #: The functions to interpolate, on [-1, 1]: key -> (label, f). The labels are the
 #: English text of the dropdown (translated where shown: ``gettext(label)``).
@@ -44,6 +46,18 @@ SHOW_LABELS = {"f": "f", "error": "f − S", "d1": "S'", "d2": "S''"}
 N_RANGE = (2, 25)
 DOMAIN = (-1.0, 1.0)
 BEYOND = 0.25  # the view extends this fraction of b - a beyond each end
+#: the change panel: samples per piece, and the decades it shows below its top
+CHANGE_SAMPLES = 33
+CHANGE_DECADES = 8
+#: heights of the three panels (S, f - S / S' / S'', change per piece) when it is shown
+CHANGE_RATIOS = (2.2, 0.95, 0.8)
+
+
+def change_per_piece(x, spline, before, samples=CHANGE_SAMPLES):
+    """max |S(t) - S_before(t)| over each piece [x_i, x_{i+1}] of ``spline`` (at
+    ``samples`` equally spaced t per piece, ends included), shape (n - 1,)."""
+    t = np.linspace(x[:-1], x[1:], samples, axis=1)  # (pieces, samples)
+    return np.abs(spline(t.ravel()) - before(t.ravel())).reshape(t.shape).max(axis=1)
 
 
 def sample_nodes(f="sin", n=8, nodes="uniform", seed=0, domain=DOMAIN):
@@ -71,9 +85,10 @@ class NaturalSplineUI(PointEditor):
     title = "natural cubic spline"
     height_ratios = (2.2, 1)
     equal_aspect = False
+    show_change_default = True  # the change panel (global control), shown unless asked not to
 
     def __init__(self, *, f="sin", n=8, nodes="uniform", show=("f", "error"), beyond=True,
-                 drag="y", seed=0, points=None, **kw):
+                 drag="y", seed=0, points=None, show_change=None, **kw):
         self._f0 = check_choice(f, "f", tuple(FUNCTIONS))
         self._n0 = check_int(n, "n", minimum=1)
         self._nodes0 = check_choice(nodes, "nodes", NODES)
@@ -82,6 +97,8 @@ class NaturalSplineUI(PointEditor):
         self._beyond0 = bool(beyond)
         self._drag0 = check_choice(drag, "drag", ("y", "xy"))
         self._seed = check_int(seed, "seed", minimum=0)
+        self._change0 = self.show_change_default if show_change is None else bool(show_change)
+        self._before = (None, None)  # (points' bytes, spline) of the points before the last edit
         P = sample_nodes(self._f0, self._n0, self._nodes0, self._seed) if points is None else points
         super().__init__(P, **kw)
 
@@ -104,8 +121,28 @@ class NaturalSplineUI(PointEditor):
         drags = [(_("drag y only"), "y"), (_("drag x and y"), "xy")]
         # TRANSLATORS: dropdown of how a drag edits the nodes ("drag y only" / "drag x and y")
         self._dropdown("drag", drags, self._drag0, _("edit"))
+        # TRANSLATORS: checkbox: a third panel with the change of every piece since the last edit (log scale)
+        self._toggle("change", self._change0, _("change per piece"))
 
         ax, bax = self.axes
+        # The change panel under the others, sharing x (log scale): the positions of
+        # the panels with and without it (fixed: the pixel mapping changes only when
+        # the checkbox does, with a full draw)
+        self._positions = {False: [a.get_position() for a in self.axes]}
+        grid = GridSpec(3, 1, height_ratios=CHANGE_RATIOS, hspace=0.25, **MARGINS)
+        self._positions[True] = [grid[i].get_position(self.fig) for i in range(3)]
+        cax = self.change_ax = self.fig.add_axes(self._positions[True][2])
+        cax.set_yscale("log")
+        cax.yaxis.set_major_locator(LogLocator(numticks=4))
+        cax.yaxis.set_minor_locator(NullLocator())
+        cax.set_ylabel(r"$|\Delta S|$", labelpad=2)
+        cax.set_xlabel("x", labelpad=0)
+        # TRANSLATORS: label in the change panel: max |S_new − S_before| on each piece, since the last edit
+        cax.text(0.99, 0.06, _("per piece, since the last edit"), transform=cax.transAxes, ha="right",
+                 va="bottom", fontsize=style.RC["legend.fontsize"],
+                 bbox=dict(facecolor="white", edgecolor="none", alpha=0.75, pad=1))
+        self._line(cax, "change", lambda: c["change"].value,
+                   **style.kw("other", ls="-", lw=2.2, drawstyle="steps-post", label="_change"))
         beyond = lambda: c["beyond"].value  # noqa: E731
         # The shaded regions beyond [a, b] are background (behind the legend), not
         # animated: they change only when an end node moves sideways (full draw).
@@ -136,7 +173,23 @@ class NaturalSplineUI(PointEditor):
     def _set_view(self):
         changed = super()._set_view()
         self.axes[1].set_xlim(self.ax.get_xlim())
+        self._layout()
         return changed
+
+    def _layout(self):
+        """Two panels, or three with the change panel; its log axis spans
+        CHANGE_DECADES decades below twice the upper panel's height."""
+        on = bool(self.controls["change"].value)
+        cax, bax = self.change_ax, self.axes[1]
+        for axis, pos in zip((self.ax, bax, cax), self._positions[on]):
+            axis.set_position(pos)
+        cax.set_visible(on)
+        cax.set_xlim(self.ax.get_xlim())
+        y0, y1 = self.ax.get_ylim()
+        top = 2.0 * (y1 - y0)
+        cax.set_ylim(top * 10.0**-CHANGE_DECADES, top)
+        bax.tick_params(axis="x", labelbottom=not on)
+        bax.set_xlabel("" if on else "x", labelpad=0)
 
     # --------------------------------------------------------------- numbers
     def _spline(self, x, y):
@@ -160,7 +213,9 @@ class NaturalSplineUI(PointEditor):
         S_out[ok] = s(x_out[ok])
         xg = np.concatenate([left[:-1], x_in, right[1:]]) if c["beyond"].value else x_in
         xf = np.linspace(lo, hi, 401)
+        change = self._change(x, s) if c["change"].value else np.full(len(x), np.nan)
         return SimpleNamespace(
+            change_x=x.astype(float), change=change,
             spline=s, a=a, b=b, x_in=x_in, S_in=S_in, x_out=x_out, S_out=S_out,
             # the error on [a, b] only: beyond, S is a tangent line and f - S there would
             # swamp the panel's scale (S', S'' continue beyond as drawn on top)
@@ -168,8 +223,27 @@ class NaturalSplineUI(PointEditor):
             max_error=float(np.max(np.abs(f(x_in) - S_in))),
         )
 
+    def _change(self, x, s):
+        """Per piece max |S - S_before| (S_before: the points before the last edit),
+        then repeated for the last node (a step line); NaN where nothing changed (the
+        log axis has no 0) or when the points before gave no spline."""
+        key = self._previous_points.tobytes()
+        if self._before[0] != key:
+            try:
+                before = self._spline(self._previous_points[:, 0], self._previous_points[:, 1])
+            except ValueError:
+                before = None
+            self._before = (key, before)
+        before = self._before[1]
+        if before is None or len(x) < 2:
+            return np.full(len(x), np.nan)
+        d = change_per_piece(x, s, before)
+        d = np.where(d > 0, d, np.nan)
+        return np.append(d, d[-1])
+
     def _apply(self, s):
         a = self.artists
+        a["change"].set_data(s.change_x, s.change)
         a["f"].set_data(s.xf, s.fx)
         a["S"].set_data(s.x_in, s.S_in)
         a["S_beyond"].set_data(s.x_out, s.S_out)
@@ -239,14 +313,19 @@ class NaturalSplineUI(PointEditor):
                  # TRANSLATORS: caption: the checkbox "beyond [a, b]" is on / off
                  _("beyond on") if c["beyond"].value else _("beyond off"),
                  # TRANSLATORS: caption: how a drag moves a node, {drag} is "y" or "xy"
-                 _("drag = {drag}").format(drag=c["drag"].value)]
+                 _("drag = {drag}").format(drag=c["drag"].value),
+                 # TRANSLATORS: caption: the checkbox "change per piece" is on / off
+                 _("change on") if c["change"].value else _("change off")]
         if self.valid:
             parts.append(f"max|f − S| = {self.state.max_error:.3e}")
         return parts
 
     # --------------------------------------------------------------- editing
     def _control_changed(self, name):
-        if name in ("f", "n", "nodes"):
+        if name == "change":
+            self._layout()
+            super()._control_changed(name)
+        elif name in ("f", "n", "nodes"):
             c = self.controls
             self._begin_edit()
             self._points = sample_nodes(c["f"].value, c["n"].value, c["nodes"].value, self._seed)
@@ -288,7 +367,8 @@ class NaturalSplineUI(PointEditor):
 
 
 def natural_spline_ui(*, f="sin", n=8, nodes="uniform", show=("f", "error"), beyond=True, drag="y",
-                      seed=0, points=None, show_previous=False, interactive=None, figsize=None, dpi=None):
+                      seed=0, points=None, show_previous=False, show_change=True, interactive=None,
+                      figsize=None, dpi=None):
     """Interactive natural cubic spline of a function (lecture: "Naturalna funkcja sklejana").
 
     Parameters
@@ -312,6 +392,11 @@ def natural_spline_ui(*, f="sin", n=8, nodes="uniform", show=("f", "error"), bey
         Also draw S for the nodes before the last edit (a drag, an added or
         removed node, a new f / n / placement): a natural spline changes
         everywhere when one node moves.
+    show_change : bool
+        A third panel, on a log scale: max |S − S_before| on every piece, S_before
+        the spline before the last edit (live while a node is dragged). Every piece
+        changes, by a factor of about 2 − √3 ≈ 0.27 less per piece away from the
+        moved node: global control, visible over many decades.
 
     Examples
     --------
@@ -321,4 +406,5 @@ def natural_spline_ui(*, f="sin", n=8, nodes="uniform", show=("f", "error"), bey
     """
     kw = {k: v for k, v in dict(figsize=figsize, dpi=dpi).items() if v is not None}
     return NaturalSplineUI(f=f, n=n, nodes=nodes, show=show, beyond=beyond, drag=drag, seed=seed,
-                           points=points, show_previous=show_previous, interactive=interactive, **kw)
+                           points=points, show_previous=show_previous, show_change=show_change,
+                           interactive=interactive, **kw)
