@@ -37,7 +37,7 @@ $(STAMP): pyproject.toml setup.py lecture_splines/_sorted_eval.c jupyterlab/over
 	@touch $(STAMP)
 
 # Decks: jupyterlab-slideshow (notebook toolbar button / "Start Deck"); see README.
-# A clean start (lecture_splines/_lab.py): JupyterLab's workspaces and user settings
+# A clean start (lecture_splines/teaching/lab.py): JupyterLab's workspaces and user settings
 # live in this clone (.venv/lab/, ignored by git), the saved workspace is dropped and a
 # deck left presenting is switched off, so Lab opens at the course map every time.
 LAB_STATE      := $(VENV)/lab
@@ -46,7 +46,7 @@ LAB_SETTINGS   := $(LAB_STATE)/user-settings
 LAB_CMD := $(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 --port=$(PORT) \
 	  $$( [ "$$(id -u)" = 0 ] && echo --allow-root )
 lab: $(STAMP)
-	$(BIN)/python -m lecture_splines._lab $(LAB_SETTINGS) $(LAB_WORKSPACES)
+	$(BIN)/python -m lecture_splines.teaching.lab $(LAB_SETTINGS) $(LAB_WORKSPACES)
 	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(LAB_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(LAB_WORKSPACES) \
 	  $(LAB_CMD) --LabApp.default_url=/lab/tree/00_index.ipynb
 
@@ -62,7 +62,7 @@ lab-pl: $(STAMP)
 	  else $(BIN)/python -m pip install 'jupyterlab-language-pack-pl-PL>=4.0'; fi
 	@mkdir -p $(PL_SETTINGS)/@jupyterlab/translation-extension
 	@echo '{"locale": "pl_PL"}' > $(PL_SETTINGS)/@jupyterlab/translation-extension/plugin.jupyterlab-settings
-	$(BIN)/python -m lecture_splines._lab $(PL_SETTINGS) $(PL_WORKSPACES)
+	$(BIN)/python -m lecture_splines.teaching.lab $(PL_SETTINGS) $(PL_WORKSPACES)
 	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(PL_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(PL_WORKSPACES) \
 	  LECTURE_SPLINES_LANG=pl $(LAB_CMD) --LabApp.default_url=/lab/tree/pl/00_index.ipynb
 

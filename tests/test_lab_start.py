@@ -1,7 +1,7 @@
 """`make lab` / `make lab-pl` start clean: the course map, no deck, this clone's state only.
 
 The Makefile's command lines are read with ``make -n`` (nothing is started), and the
-clean-start step (``lecture_splines._lab``) is run on temporary folders.
+clean-start step (``lecture_splines.teaching.lab``) is run on temporary folders.
 """
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from lecture_splines._lab import SLIDESHOW_SETTINGS, main, start_clean
+from lecture_splines.teaching.lab import SLIDESHOW_SETTINGS, main, start_clean
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -30,7 +30,7 @@ def make_n(target: str) -> str:
 def lab_lines(target: str) -> tuple[list[str], list[str]]:
     """The clean-start command and the JupyterLab command of a target, as words."""
     lines = [ln for ln in make_n(target).splitlines() if ln.strip()]
-    start = [shlex.split(ln) for ln in lines if "lecture_splines._lab" in ln]
+    start = [shlex.split(ln) for ln in lines if "lecture_splines.teaching.lab" in ln]
     lab = [shlex.split(ln) for ln in lines if re.search(r"jupyter lab\b", ln)]
     assert len(start) == 1 and len(lab) == 1, lines
     return start[0], lab[0]

@@ -9,7 +9,7 @@ and a restored workspace reopens whatever was open last, in any clone that share
 default folders under ``~/.jupyter``.
 
 ``make lab`` therefore keeps both folders inside the clone (under ``.venv/``, ignored
-by git) and runs ``python -m lecture_splines._lab SETTINGS_DIR WORKSPACES_DIR`` before
+by git) and runs ``python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACES_DIR`` before
 JupyterLab starts: the saved workspaces are removed (JupyterLab then opens only the
 course map given by ``--LabApp.default_url``) and the slideshow's ``active`` is set to
 false, keeping any other slideshow setting the lecturer chose.
@@ -51,7 +51,7 @@ def start_clean(settings_dir: Path, workspaces_dir: Path) -> list[Path]:
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     if len(args) != 2:
-        print("usage: python -m lecture_splines._lab SETTINGS_DIR WORKSPACES_DIR", file=sys.stderr)
+        print("usage: python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACES_DIR", file=sys.stderr)
         return 2
     start_clean(Path(args[0]), Path(args[1]))
     return 0
