@@ -261,14 +261,18 @@ def _atomic_write(path: Path, data: bytes) -> None:
 
 
 def _unreadable_page(student: str, assignment: str, reason: str, language: str) -> bytes:
+    from ..i18n import get_language, set_language
     from ..i18n import gettext as _
-    from ..i18n import set_language
 
+    before = get_language()
     set_language(language)
-    title = _("Your notebook could not be graded")
-    text = _("The file you handed in could not be read as a notebook, so it scored 0 "
-             "points. Open it in JupyterLab, save it again and hand it in once more, or ask "
-             "your lecturer.")
+    try:
+        title = _("Your notebook could not be graded")
+        text = _("The file you handed in could not be read as a notebook, so it scored 0 "
+                 "points. Open it in JupyterLab, save it again and hand it in once more, or "
+                 "ask your lecturer.")
+    finally:
+        set_language(before)
     return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}"
             f"</title></head><body style='font-family: sans-serif; max-width: 50em; margin: 2em "
             f"auto'><h2>{html.escape(title)}</h2><p>{html.escape(student)} · "
