@@ -9,10 +9,10 @@ too. Wrong answers get a hint that says *what* is wrong, never the solution.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import functools
 import html
 import numbers
-import signal
 import threading
 import time
 from fractions import Fraction
@@ -85,48 +85,110 @@ class AnswerError(Exception):
     """The answer cannot be read; the text is shown to the student as is."""
 
 
-class _OutOfTime(Exception):
-    pass
+class _OutOfTime(BaseException):
+    """Raised in the checking thread when its time is up (a BaseException, so SymPy's own
+    ``except Exception`` clauses do not swallow it)."""
 
 
 _clock = threading.local()
+# CPython's PyThreadState_SetAsyncExc: raise an exception in another thread at its next
+# bytecode; the second prototype passes NULL, which clears a pending one.
+_raise_in = ctypes.PYFUNCTYPE(ctypes.c_int, ctypes.c_ulong, ctypes.py_object)(
+    ("PyThreadState_SetAsyncExc", ctypes.pythonapi))
+_clear_in = ctypes.PYFUNCTYPE(ctypes.c_int, ctypes.c_ulong, ctypes.c_void_p)(
+    ("PyThreadState_SetAsyncExc", ctypes.pythonapi))
+
+
+class _Watch:
+    """The clock of one check: a deadline that stops while the checker computes its own
+    task data (:func:`task_data`)."""
+
+    def __init__(self, seconds: float):
+        self.thread_id = threading.get_ident()
+        self.deadline = time.monotonic() + seconds
+        self.paused_at = None
+        self.done = False
+        self.fired = False
+        self.lock = threading.Lock()
+        self.wake = threading.Event()
+
+    def run(self):
+        """The watchdog: when the deadline passes, raise _OutOfTime in the checking thread
+        (again every 0.1 s, in case some code caught it), until the check has ended."""
+        while True:
+            with self.lock:
+                if self.done:
+                    return
+                now = time.monotonic()
+                left = None if self.paused_at is not None else self.deadline - now
+                if left is not None and left <= 0:
+                    self.fired = True
+                    _raise_in(self.thread_id, _OutOfTime)
+                    left = 0.1
+            self.wake.wait(0.05 if left is None else min(left, 0.1))
+            self.wake.clear()
+
+    def pause(self):
+        with self.lock:
+            if self.paused_at is None:
+                self.paused_at = time.monotonic()
+
+    def resume(self):
+        with self.lock:
+            if self.paused_at is not None:
+                self.deadline += time.monotonic() - self.paused_at
+                self.paused_at = None
+        self.wake.set()
+
+    def stop(self):
+        with self.lock:
+            self.done = True
+            if self.fired:  # a pending exception not yet raised must not escape the check
+                _clear_in(self.thread_id, None)
+        self.wake.set()
 
 
 @contextlib.contextmanager
 def _time_limit(seconds: float):
-    """Raise _OutOfTime in the main thread after ``seconds`` spent on the answer (POSIX
-    timer; elsewhere the parser's size bounds alone keep a check short). Time spent in
-    :func:`task_data` blocks (the checker's own derivations, cached) is not counted."""
-    usable = (hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
-              and signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0))
-    if not usable:
+    """Raise _OutOfTime in this thread after ``seconds`` spent on the answer. A watchdog
+    thread keeps the time, so it works in any thread and beside any other timer (no
+    signals). Time spent in :func:`task_data` blocks (the checker's own derivations,
+    cached) is not counted."""
+    if getattr(_clock, "watch", None) is not None:  # a check inside a check: one clock
         yield
         return
-
-    def expire(signum, frame):
-        raise _OutOfTime()
-
-    old = signal.signal(signal.SIGALRM, expire)
-    _clock.active = True
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    watch = _Watch(seconds)
+    dog = threading.Thread(target=watch.run, name="lecture-splines check watchdog", daemon=True)
+    _clock.watch = watch
+    dog.start()
+    out_of_time = False
     try:
         yield
+    except _OutOfTime:
+        out_of_time = True
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        _clock.active = False
-        signal.signal(signal.SIGALRM, old)
+        while True:  # the watchdog's exception may arrive while it is being stopped
+            try:
+                watch.stop()
+                break
+            except _OutOfTime:
+                out_of_time = True
+        _clock.watch = None
+    if out_of_time or watch.fired:
+        raise _OutOfTime()
 
 
 @contextlib.contextmanager
 def _paused():
-    if not getattr(_clock, "active", False):
+    watch = getattr(_clock, "watch", None)
+    if watch is None:
         yield
         return
-    left = signal.setitimer(signal.ITIMER_REAL, 0)[0]
+    watch.pause()
     try:
         yield
     finally:
-        signal.setitimer(signal.ITIMER_REAL, max(left, 1e-3))
+        watch.resume()
 
 
 class TaskDataError(ValueError):
