@@ -68,3 +68,101 @@ def test_time_bound_leaves_no_watchdog_and_no_pending_exception():
     assert not [t for t in threading.enumerate() if "watchdog" in t.name]
     from lecture_splines.exercises import check
     assert check.natural_condition_count([20, 18], n=5).ok
+
+
+# --- numbers as people write them ------------------------------------------------
+
+from lecture_splines import set_language  # noqa: E402
+from lecture_splines.exercises import check  # noqa: E402
+from lecture_splines.exercises._parse import NotAnAnswer, parse_answer  # noqa: E402
+
+
+@pytest.fixture
+def polish():
+    set_language("pl")
+    yield
+    set_language("en")
+
+
+@pytest.mark.parametrize("text, hint", [("2 3", "2*3"), ("1 000", "1000"), ("2 265", "2265"),
+                                        ("2.5 3", "2.5*3")])
+def test_numbers_side_by_side_are_refused(text, hint):
+    with pytest.raises(NotAnAnswer, match="two numbers next to each other") as info:
+        parse_answer(text, {})
+    assert f"did you mean {hint}?" in str(info.value) and text in str(info.value)
+    res = check.natural_condition_count([text, 18], n=5)
+    assert not res.ok and res.status == "unreadable" and "next to each other" in res.message
+
+
+def test_products_with_names_still_read():
+    import sympy as sp
+    tau = sp.Symbol("tau")
+    assert parse_answer("2 tau", {"tau": tau}) == 2 * tau
+    assert parse_answer("2(1 + 3)", {}) == 8
+
+
+def test_polish_numbers(polish):
+    from lecture_splines.i18n import grouped
+    assert parse_answer("0,5", {}) == sp_rational(1, 2)
+    assert parse_answer(grouped(2265), {}) == 2265  # how the package prints it in Polish
+    assert parse_answer("2 265", {}) == 2265
+    assert parse_answer("2\u202f265,25", {}) == sp_rational(9061, 4)
+    assert parse_answer("[0,5; -1,25]", {}) == [sp_rational(1, 2), sp_rational(-5, 4)]
+    assert parse_answer("[1, 2]", {}) == [1, 2]
+    assert check.natural_condition_count("[20,18]", n=5).ok  # two numbers, not 20.18
+    assert check.natural_condition_count("20; 18", n=5).ok
+    with pytest.raises(NotAnAnswer, match="next to each other"):
+        parse_answer("2 3", {})
+
+
+def test_polish_decimal_comma_in_a_checker(polish):
+    from lecture_splines.exercises import _natural
+    d = check.natural_extrapolation
+    value = _natural_tangent()
+    text = f"{value:.6f}".replace(".", ",")
+    assert d(text).ok, d(text)
+
+
+def test_english_decimal_comma_gets_a_hint():
+    res = check.natural_extrapolation("0,5")
+    assert not res.ok and "did you mean 0.5?" in res.message
+
+
+def sp_rational(p, q):
+    import sympy as sp
+    return sp.Rational(p, q)
+
+
+def _natural_tangent():
+    from lecture_splines.symbolic import natural as nat
+    import sympy as sp
+    from lecture_splines.exercises._natural import NATURAL_X, NATURAL_Y
+    last = nat.solve_natural_spline(list(NATURAL_X), list(NATURAL_Y)).pieces[-1]
+    b = NATURAL_X[-1]
+    return float(last.subs(nat.x, b) + sp.diff(last, nat.x).subs(nat.x, b) * (5 - b))
+
+
+@pytest.mark.parametrize("answer", [2 ** 1728, "1e308*10", "1e300 * 1e12"],
+                         ids=["2**1728", "1e308*10", "1e300*1e12"])
+def test_huge_exact_numbers_are_not_infinite(answer):
+    res = check.natural_extrapolation(answer)
+    assert not res.ok and "far too large" in res.message
+    assert "infinite" not in res.message and "NaN" not in res.message
+    if isinstance(answer, str):
+        assert answer in res.message  # says what the student wrote
+
+
+def test_a_complex_value_is_not_real():
+    res = check.natural_extrapolation("log(log(log(log(0.5))))")
+    assert not res.ok and "not a real number" in res.message
+    assert "ImaginaryUnit" not in res.message
+
+
+def test_a_flat_sum_is_not_deep():
+    assert parse_answer("+".join(["1"] * 300), {}) == 300
+    res = check.natural_extrapolation("+".join(["1/10"] * 60))
+    assert "nested" not in res.message and res.status == "wrong"
+    with pytest.raises(NotAnAnswer, match="nested"):
+        parse_answer("abs(" * 70 + "1" + ")" * 70, {})
+    with pytest.raises(NotAnAnswer, match="powers are limited"):
+        parse_answer("9**9**9", {})

@@ -13,6 +13,7 @@ import ctypes
 import functools
 import html
 import numbers
+import re
 import threading
 import time
 from fractions import Fraction
@@ -20,7 +21,7 @@ from fractions import Fraction
 import numpy as np
 import sympy as sp
 
-from ..i18n import N_, ngettext
+from ..i18n import N_, get_language, ngettext
 from ..i18n import gettext as _
 from ._parse import NotAnAnswer, bound_sympy, parse_answer
 
@@ -455,35 +456,66 @@ def same(a: sp.Expr, b: sp.Expr) -> bool:
 
 # --- reading numbers -----------------------------------------------------------
 
-def _number(value, what: str) -> float:
+def _written(value) -> str:
+    """What the student wrote, short enough to quote in a message."""
+    text = value if isinstance(value, str) else str(value)
+    return repr(text if len(text) <= 60 else text[:60] + "...")
+
+
+def _huge(value, what, written) -> AnswerError:
+    digits = int(sp.floor(sp.log(abs(value), 10))) + 1
+    if written is None:
+        return AnswerError(_("{what} is a number with {digits} digits, far too large for this "
+                             "task").format(what=what, digits=digits))
+    return AnswerError(_("{what}: {value} is a number with {digits} digits, far too large "
+                         "for this task").format(what=what, value=written, digits=digits))
+
+
+def _number(value, what: str, written: str | None = None) -> float:
+    """``value`` as a float; ``written`` is the student's text, quoted in messages."""
+    if written is None and isinstance(value, str):
+        written = _written(value)
     if isinstance(value, str):
         try:
             value = parse_answer(value, {})
         except NotAnAnswer as exc:
             raise AnswerError(_("{what}: {value} is not a number ({error})").format(
-                what=what, value=repr(value[:60]), error=exc)) from None
+                what=what, value=written, error=exc)) from None
         if isinstance(value, list):
             raise AnswerError(_("{what}: a list where a number is needed").format(what=what))
     if isinstance(value, (bool, np.bool_)):
         raise AnswerError(_("{what}: {value} is a truth value, not a number").format(
             what=what, value=value))
+    if isinstance(value, (numbers.Integral, np.integer)) and not isinstance(value, bool):
+        value = sp.Integer(int(value)) if abs(int(value)) > 2 ** 1000 else value
     if isinstance(value, sp.Basic):
         bound_sympy(value)
         if value.free_symbols:
             raise AnswerError(_("{what} must be a number; it contains {names}").format(
                 what=what, names=", ".join(sorted(map(str, value.free_symbols)))))
+        written = written or _written(value)
         try:
-            value = complex(sp.N(value))
+            value_c = complex(sp.N(value))
         except (TypeError, ValueError, OverflowError):
-            raise AnswerError(_("{what} is not a finite number").format(what=what)) from None
-        if abs(value.imag) > 1e-12:
-            raise AnswerError(_("{what} must be real").format(what=what))
-        return value.real
+            raise AnswerError(_("{what}: {value} is not a finite number").format(
+                what=what, value=written)) from None
+        if not (np.isfinite(value_c.real) and np.isfinite(value_c.imag)):
+            if value.is_finite and value.is_real:  # 2**1728, 10**309: exact, only huge
+                raise _huge(value, what, None if written.startswith("'") and len(written) > 40
+                            and written[1:40].isdigit() else written)
+            raise AnswerError(_("{what}: {value} is not a finite number").format(
+                what=what, value=written))
+        if abs(value_c.imag) > 1e-12 * max(1.0, abs(value_c.real)):
+            raise AnswerError(_("{what}: {value} is not a real number (its value is {complex}: "
+                                "a logarithm or a square root of a negative number?)").format(
+                what=what, value=written, complex=f"{value_c:.4g}".strip("()")))
+        return value_c.real
     if isinstance(value, (numbers.Real, Fraction, np.number)):
         try:
             return float(value)
         except OverflowError:
-            raise AnswerError(_("{what} is too large").format(what=what)) from None
+            raise AnswerError(_("{what}: {value} is far too large for this task").format(
+                what=what, value=written)) from None
     raise AnswerError(_("{what} must be a number, got a {type}").format(
         what=what, type=type(value).__name__))
 
@@ -512,12 +544,22 @@ def to_array(answer, shape: tuple[int, ...] | None = None,
     lists, arrays, SymPy matrices) as a float array, optionally of exactly ``shape``.
     Strings are read by the whitelisted grammar of :mod:`._parse`, never evaluated."""
     what = _(what)  # the caller's N_() or already translated text
+    text = None
     if isinstance(answer, str):
+        text = answer
         try:
-            answer = parse_answer(answer, {})
+            answer = parse_answer(text, {})
         except NotAnAnswer as exc:
             raise AnswerError(_("{what} could not be read as numbers: {error}").format(
                 what=what, error=exc)) from None
+        if shape is not None and get_language() == "pl" and np.shape(
+                np.array(answer, dtype=object)) != tuple(shape):
+            try:  # "[1,2]" in Polish: two numbers, not 1,2
+                other = parse_answer(text, {}, decimal_comma=False)
+            except NotAnAnswer:
+                other = None
+            if other is not None and np.shape(np.array(other, dtype=object)) == tuple(shape):
+                answer = other
     if _size(answer) > MAX_ENTRIES:
         raise AnswerError(_("not an answer: {what} has more than {n} numbers").format(
             what=what, n=MAX_ENTRIES))
@@ -531,12 +573,17 @@ def to_array(answer, shape: tuple[int, ...] | None = None,
         raise AnswerError(_("{what} has rows of different lengths").format(what=what)) from None
     if raw.dtype == object and any(isinstance(v, (list, tuple)) for v in raw.ravel()):
         raise AnswerError(_("{what} has rows of different lengths").format(what=what))
-    values = np.array([_number(v, what) for v in raw.ravel()], dtype=float).reshape(raw.shape)
+    written = _written(text) if text is not None and raw.ndim == 0 else None
+    values = np.array([_number(v, what, written) for v in raw.ravel()],
+                      dtype=float).reshape(raw.shape)
     if shape is not None and values.shape != tuple(shape):
-        raise AnswerError(
-            _("{what} should have shape {shape} ({described}), got shape {got}").format(
-                what=what, shape=tuple(shape), described=_describe_shape(shape), got=values.shape)
-        )
+        message = _("{what} should have shape {shape} ({described}), got shape {got}").format(
+            what=what, shape=tuple(shape), described=_describe_shape(shape), got=values.shape)
+        if text is not None and get_language() != "pl" and re.search(r"\d,\d", text):
+            dotted = re.sub(r"(?<=\d),(?=\d)", ".", text.strip())
+            message += _(" — did you mean {dotted}? A decimal point is written as a dot, and "
+                         "list entries are separated by a comma and a space").format(dotted=dotted)
+        raise AnswerError(message)
     if not np.all(np.isfinite(values)):
         raise AnswerError(_("{what} contains NaN or infinite values").format(what=what))
     return values

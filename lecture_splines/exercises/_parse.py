@@ -42,10 +42,11 @@ import tokenize
 
 import sympy as sp
 
+from ..i18n import get_language
 from ..i18n import gettext as _
 
 __all__ = ["FUNCTIONS", "MAX_BITS", "MAX_CHARS", "MAX_NODES", "MAX_POWER", "NotAnAnswer",
-           "bound_sympy", "parse_answer"]
+           "bound_sympy", "parse_answer", "polish_numbers"]
 
 #: Longest answer text read (characters); longer is not an answer.
 MAX_CHARS = 4000
@@ -64,7 +65,7 @@ FUNCTIONS = {"sqrt": sp.sqrt, "abs": sp.Abs, "Abs": sp.Abs, "exp": sp.exp, "log"
 #: Names every answer may use.
 CONSTANTS = {"pi": sp.pi, "π": sp.pi}
 
-_ALLOWED_CLASSES = (sp.Symbol, sp.Number, sp.NumberSymbol, sp.Add, sp.Mul, sp.Pow, sp.Abs,
+_ALLOWED_CLASSES = (sp.Symbol, sp.Number, sp.NumberSymbol, type(sp.I), sp.Add, sp.Mul, sp.Pow, sp.Abs,
                     sp.exp, sp.log, sp.sin, sp.cos, sp.tan)
 
 
@@ -79,7 +80,26 @@ def _fail(why: str):
 # --- text -> tokens -------------------------------------------------------------
 
 _REPLACE = (("τ", "tau"), ("−", "-"), ("–", "-"), ("·", "*"), ("×", "*"), ("⋅", "*"),
-            ("^", "**"), ("π", "pi"), ("\u00a0", " "))
+            ("^", "**"), ("π", "pi"), ("\u00a0", " "), ("\u202f", " "))
+
+
+_GROUPED = re.compile(r"(?<![\w.,])\d{1,3}(?:[ \u00a0\u202f]\d{3})+(?![\w.])")
+_COMMAS = re.compile(r"(?<![\w.])\d+(?:,\d+)+(?![\w.])")
+
+
+def polish_numbers(text: str) -> str:
+    """Numbers as Polish writes them, in the grammar's form: the decimal comma ``0,5`` ->
+    ``0.5`` and digits grouped by a space or a no-break space ``2 265`` -> ``2265`` (as
+    :func:`lecture_splines.i18n.grouped` prints them); ``;`` separates list entries.
+    A run of several commas between digits (``1,2,3``) stays a list.
+
+    >>> polish_numbers("[0,5; 2 265,25; 1,2,3]")
+    '[0.5, 2265.25, 1,2,3]'
+    """
+    text = _GROUPED.sub(lambda m: re.sub(r"[ \u00a0\u202f]", "", m.group()), text)
+    text = _COMMAS.sub(lambda m: m.group().replace(",", ".") if m.group().count(",") == 1
+                       else m.group(), text)
+    return text.replace(";", ",")
 
 
 def normalise(text: str, aliases: dict[str, str] | None = None) -> str:
@@ -107,6 +127,17 @@ def _juxtaposed(prev, tok, functions) -> bool:
     return True
 
 
+def _side_by_side(first: str, second: str):
+    """Refuse two numbers written next to each other (``2 3``, ``1 000``): a product or
+    one number with a space in it? The student says which."""
+    written = f"{first} {second}"
+    if re.fullmatch(r"\d{1,3}", first) and re.fullmatch(r"\d{3}", second):
+        _fail(_("two numbers next to each other ({written}) — did you mean {joined}? Write a "
+                "number without spaces in it").format(written=written, joined=first + second))
+    _fail(_("two numbers next to each other ({written}) — did you mean {product}? Write * "
+            "between numbers you multiply").format(written=written, product=f"{first}*{second}"))
+
+
 def _with_products(text: str, functions) -> str:
     try:
         tokens = [t for t in tokenize.generate_tokens(io.StringIO(text).readline)
@@ -120,6 +151,8 @@ def _with_products(text: str, functions) -> str:
             _fail(_("the character {char} cannot be read").format(char=repr(tok.string)))
         if tok.type == tokenize.STRING:
             _fail(_("an answer contains no quoted text"))
+        if prev is not None and prev.type == tok.type == tokenize.NUMBER:
+            _side_by_side(prev.string, tok.string)
         if prev is not None and _juxtaposed(prev, tok, functions):
             out.append("*")
         out.append(tok.string)
@@ -129,6 +162,7 @@ def _with_products(text: str, functions) -> str:
 # --- tree -> SymPy ----------------------------------------------------------------
 
 _BINOPS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}
+_CHAIN = (ast.Add, ast.Sub, ast.Mult, ast.Div)
 
 
 def _check_number(value):
@@ -176,6 +210,19 @@ class _Builder:
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
             arg = self._scalar(self.build(node.operand, d))
             return _check_number(-arg) if isinstance(node.op, ast.USub) else arg
+        if isinstance(node, ast.BinOp) and type(node.op) in _CHAIN:
+            # a + b - c + ... is one flat chain, not nesting: walk its left spine
+            chain = []
+            while isinstance(node, ast.BinOp) and type(node.op) in _CHAIN:
+                chain.append((node.op, node.right))
+                node = node.left
+                self.nodes += 1
+                if self.nodes > MAX_NODES:
+                    _fail(_("the answer has more than {n} parts").format(n=MAX_NODES))
+            value = self._scalar(self.build(node, d))
+            for op, right in reversed(chain):
+                value = self._apply(op, value, self._scalar(self.build(right, d)))
+            return value
         if isinstance(node, ast.BinOp) and type(node.op) in _BINOPS:
             left = self._scalar(self.build(node.left, d))
             right = self._scalar(self.build(node.right, d))
@@ -207,6 +254,13 @@ class _Builder:
         _fail(_("this kind of expression ({what}) is not allowed; use numbers, the task's names, "
                 "+ - * / ** and brackets").format(what=what))
 
+    def _apply(self, op, left, right):
+        if isinstance(op, ast.Div) and right == 0:
+            _fail(_("it divides by zero"))
+        out = {ast.Add: lambda: left + right, ast.Sub: lambda: left - right,
+               ast.Mult: lambda: left * right, ast.Div: lambda: left / right}[type(op)]()
+        return _check_number(out)
+
     @staticmethod
     def _scalar(value):
         if isinstance(value, list):
@@ -234,7 +288,7 @@ class _UnknownName(NotAnAnswer):
 
 
 def parse_answer(text: str, names: dict[str, sp.Basic], aliases: dict[str, str] | None = None,
-                 functions: dict | None = None):
+                 functions: dict | None = None, decimal_comma: bool | None = None):
     """``text`` as a SymPy expression (or nested lists of them), never evaluated as code.
 
     Parameters
@@ -247,6 +301,9 @@ def parse_answer(text: str, names: dict[str, sp.Basic], aliases: dict[str, str] 
         Other spellings -> names in ``names`` (``"p_{i-1}": "p_im1"``).
     functions : dict, optional
         Callable names; default :data:`FUNCTIONS`.
+    decimal_comma : bool, optional
+        Read numbers as Polish writes them (:func:`polish_numbers`); default: when the
+        course's language is Polish.
 
     Raises
     ------
@@ -266,6 +323,10 @@ def parse_answer(text: str, names: dict[str, sp.Basic], aliases: dict[str, str] 
         _fail(_("the answer is {n} characters long; answers are at most {most}")
               .format(n=len(text), most=MAX_CHARS))
     functions = FUNCTIONS if functions is None else functions
+    if decimal_comma is None:
+        decimal_comma = get_language() == "pl"
+    if decimal_comma:
+        text = polish_numbers(text)
     text = normalise(text, aliases).strip()
     if not text:
         _fail(_("the answer is empty"))
