@@ -2,6 +2,7 @@
 feedback in the course's words, per-student data (tests that fail on the old code)."""
 from __future__ import annotations
 
+import re
 import signal
 import threading
 import time
@@ -166,3 +167,52 @@ def test_a_flat_sum_is_not_deep():
         parse_answer("abs(" * 70 + "1" + ")" * 70, {})
     with pytest.raises(NotAnAnswer, match="powers are limited"):
         parse_answer("9**9**9", {})
+
+
+# --- feedback in the course's words ----------------------------------------------
+
+_PACKAGE_NAMES = re.compile(
+    r"\b(bspline|pia_fit|pia_spectrum|symbolic|solve_natural_spline|catmull_rom_\w+|CatmullRom|"
+    r"interpolate_bspline|numpy|lecture_splines|averaged_knots|collocation_matrix|"
+    r"condition_count|tridiagonal_row|tangent_continuation|history|omega_opt)\b|\w\.\w+\(")
+
+
+def _messages():
+    """Every string literal the checkers translate for a student."""
+    import ast
+    from pathlib import Path
+    from lecture_splines import exercises
+    for path in sorted(Path(exercises.__file__).parent.glob("_*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                    and node.func.id in ("_", "N_", "ngettext")):
+                for arg in node.args:
+                    if isinstance(arg, ast.Constant) and isinstance(arg.value, str):
+                        yield path.name, arg.value
+
+
+def test_feedback_names_no_module_or_function_of_the_package():
+    bad = [(f, m) for f, m in _messages() if _PACKAGE_NAMES.search(m)]
+    assert not bad, bad
+
+
+def test_correct_answers_are_confirmed_in_the_course_words():
+    import numpy as np
+    from lecture_splines import bspline as bs, pia
+    from lecture_splines.exercises import _bspline, _pia
+    from lecture_splines.symbolic import natural as nat
+    sol = nat.solve_natural_spline([0, 1, 3, 4], [0, 1, 0, 1])
+    Q = np.asarray(_bspline.BSPLINE_POINTS, dtype=float)
+    P = np.asarray(_pia.PIA_POINTS, dtype=float)
+    results = [
+        check.natural_condition_count([20, 18], n=5),
+        check.natural_coefficients(sol.coefficients),
+        check.natural_extrapolation(_natural_tangent()),
+        check.chord_parameters(bs.parameters(Q, "chord")),
+        check.pia_step(pia.pia_fit(P, 3, max_iter=1, tol=1e-300).history[1]),
+        check.pia_rate(pia.pia_spectrum(P).rho),
+        check.pia_optimal_weight(pia.pia_spectrum(P).omega_opt),
+    ]
+    for res in results:
+        assert res.ok, res
+        assert not _PACKAGE_NAMES.search(res.message), res.message

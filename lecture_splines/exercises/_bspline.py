@@ -41,7 +41,7 @@ def chord_parameters(answer, points=BSPLINE_POINTS):
     # e.g. "{what} should have shape ..."
     values = to_array(answer, (len(Q),), _("your parameters"))
     if close(values, correct):
-        return True, _("u_k agree with bspline.parameters(points, 'chord') (NURBS Book eq. 9.5).")
+        return True, _("these are the chord-length parameters u_k (NURBS Book eq. 9.5).")
     if close(values, bs.parameters(Q, "uniform")):
         return False, _("these are equally spaced (uniform) parameters; chord length spaces "
                         "u_k like the distances |Q_k - Q_{k-1}| between the points.")
@@ -75,7 +75,7 @@ def averaged_knots(answer, params=KNOT_PARAMS, degree=3):
     # e.g. "{what} should have shape ..."
     values = to_array(answer, None, _("your knot vector")).ravel()
     if values.size == n - p and close(values, correct[p + 1 : n + 1]):
-        return True, _("the interior knots agree with bspline.averaged_knots (eq. 9.8); the "
+        return True, _("these are the interior knots by averaging (NURBS Book eq. 9.8); the "
                        "full vector adds {copies} copies of u_0 in front and of u_n at the "
                        "end.").format(copies=p + 1)
     if values.size != correct.size:
@@ -88,7 +88,7 @@ def averaged_knots(answer, params=KNOT_PARAMS, degree=3):
                         "n + p + 2 = {knots} knots; yours has {yours}.").format(
                             count=n + 1, p=p, knots=n + p + 2, yours=values.size)
     if close(values, correct):
-        return True, _("the knots agree with bspline.averaged_knots (NURBS Book eq. 9.8).")
+        return True, _("this is the knot vector by averaging (NURBS Book eq. 9.8).")
     msgs = []
     if not (close(values[: p + 1], u[0]) and close(values[n + 1 :], u[-1])):
         msgs.append(_("the ends: a clamped vector repeats u_0 and u_n {copies} = p + 1 "
@@ -137,7 +137,7 @@ def collocation_row(answer, points=BSPLINE_POINTS, k=1, degree=3):
     # e.g. "{what} should have shape ..."
     values = to_array(answer, (N.shape[1],), _("your row {k}").format(k=k))
     if close(values, N[k]):
-        return True, _("row {k} agrees with bspline.collocation_matrix (NURBS Book section "
+        return True, _("this is row {k} of the collocation matrix N (NURBS Book section "
                        "9.2.1).").format(k=k)
     others = [j for j in range(N.shape[0]) if j != k and close(values, N[j])]
     if others:
@@ -184,7 +184,8 @@ def control_points(answer, points=BSPLINE_POINTS, degree=3):
     values = to_array(answer, Q.shape, _("your control points"))
     correct = curve.control_points
     if close(values, correct):
-        return True, _("P agrees with interpolate_bspline(points).control_points (A9.1).")
+        return True, _("these are the control points P of the interpolating curve: N P = Q (NURBS Book "
+                       "A9.1).")
     if close(values, Q):
         return False, _("these are the data points: a B-spline curve does not pass through its "
                         "control points, so P comes from solving N P = Q.")

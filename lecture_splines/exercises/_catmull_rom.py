@@ -154,7 +154,7 @@ def _check_coefficient(k: int, answer):
     weights = _weights(expr, what)  # says so first if the answer has the wrong form
     if same(expr, correct):
         return True, _("c{k} = {expr} agrees with the derivation "
-                       "(lecture_splines.symbolic.catmull_rom).").format(
+                       "from the four conditions of the segment.").format(
             k=k, expr=sp.factor_terms(sp.collect(expr, cr.points)))
     if same(expr, -correct):
         return False, _("{what} has the opposite sign: check the signs when you "
@@ -229,7 +229,7 @@ def catmull_rom_matrix(answer, tau=None):
         def eq(a, b):
             return close(float(a), float(b))
     if all(eq(A[i, j], M[i, j]) for i in range(4) for j in range(4)):
-        return True, _("M(tau) agrees with the derivation (catmull_rom_matrix()).")
+        return True, _("M(tau) agrees with the derivation from the four conditions of a segment.")
     if all(eq(A[j, i], M[i, j]) for i in range(4) for j in range(4)):
         return False, _("this is M transposed: row k must hold the weights of c_k, and "
                         "column j the weight of the j-th point p_{i-2}, p_{i-1}, p_i, p_{i+1}.")
@@ -275,7 +275,7 @@ def catmull_rom_basis_values(answer, u=0.5, tau=0.5):
     values = to_array(answer, (4,), _("your [b1, b2, b3, b4]"))
     if close(values, correct):
         return True, _("b1..b4 at u = {u}, tau = {tau} agree with "
-                       "catmull_rom_basis_functions().").format(u=f"{u:g}", tau=f"{tau:g}")
+                       "the basis functions of the lecture.").format(u=f"{u:g}", tau=f"{tau:g}")
     if close(values[::-1], correct) and not close(correct[::-1], correct):
         return False, _("the right numbers in the wrong order: b1 is the weight of p_{i-2}, b4 "
                         "of p_{i+1}.")
@@ -307,7 +307,7 @@ def catmull_rom_point(answer, points=CR_POINTS, tau=0.5, t=1.5):
         correct = curve(t)
     value = to_array(answer, (P.shape[1],), _("your point"))
     if close(value, correct):
-        return True, _("p({t}) agrees with CatmullRom(points, tau={tau})({t}).").format(
+        return True, _("this is the point p({t}) of the Catmull-Rom curve with tension tau = {tau}.").format(
             t=f"{t:g}", tau=f"{tau:g}")
     j = int(min(np.floor(t), curve.n_segments - 1))
     if close(value, (P[j] + P[j + 1]) / 2):

@@ -73,7 +73,7 @@ def natural_condition_count(answer, n=5):
         return False, "; ".join(msgs) + "."
     return True, (_("{unknowns} unknowns and {conditions} conditions: {missing} are "
                     "missing, and the natural conditions S''(a) = S''(b) = 0 supply them "
-                    "(symbolic.natural.condition_count).").format(
+                    "(property 4).").format(
         unknowns=want_u, conditions=want_c, missing=count["natural"]))
 
 
@@ -143,7 +143,7 @@ def natural_tridiagonal_row(answer):
     if all(p == 0 for p in parts[:3]):
         return False, _("your row has no unknowns in it: it needs c_{i-1}, c_i and c_{i+1}.")
     # The common factor, read off the first coefficient the student got nonzero.
-    ratios = [sp.simplify(p / q) for p, q in zip(parts, correct)]
+    ratios = [sp.cancel(p / q) for p, q in zip(parts, correct)]
     k = next((r for r in ratios if r != 0), None)
     if k is not None and all(same(p, k * q) for p, q in zip(parts, correct)):
         if k.has(nat.y_im1, nat.y_i, nat.y_ip1):
@@ -154,11 +154,11 @@ def natural_tridiagonal_row(answer):
                             "some steps h_{i-1}, h_i > 0, and a row multiplied by zero says "
                             "nothing: scale only by a nonzero number or a product of h's.")
         if k == 1:
-            return True, _("row i agrees with the derivation (symbolic.natural.tridiagonal_row).")
-        return True, _("row i agrees with the derivation (symbolic.natural.tridiagonal_row), "
+            return True, _("row i agrees with the derivation from the C1 condition at x_i.")
+        return True, _("row i agrees with the derivation from the C1 condition at x_i, "
                        "up to a nonzero factor.")
     lhs_swapped = [_swap_h(q) for q in correct[:3]]
-    k_diag = sp.simplify(parts[1] / correct[1])  # the diagonal is symmetric in the h's
+    k_diag = sp.cancel(parts[1] / correct[1])  # the diagonal is symmetric in the h's
     if k_diag != 0 and all(same(p, k_diag * q) for p, q in zip(parts[:3], lhs_swapped)):
         return False, _("you swapped h_{i-1} and h_i on the left side: c_{i-1} belongs to the "
                         "interval [x_{i-1}, x_i], whose length is h_{i-1}.")
@@ -241,8 +241,8 @@ def natural_c_values(answer, x=NATURAL_X, y=NATURAL_Y):
                             "({inner} numbers); got {got}").format(n=n, all=n + 1, inner=n - 1,
                                                                    got=values.size))
     if close(values, correct):
-        return True, _("the c_i agree with solve_natural_spline (all 4n conditions solved "
-                       "exactly).")
+        return True, _("these are the c_i of the natural spline (all 4n conditions "
+                       "solved exactly).")
     if abs(values[0]) > 1e-12 or abs(values[-1]) > 1e-12:
         return False, _("a natural spline has S''(a) = S''(b) = 0, so c_0 and c_n must be 0 "
                         "(solve the small system for the inner c's only).")
@@ -280,7 +280,7 @@ def natural_coefficients(answer, x=NATURAL_X, y=NATURAL_Y):
         raise AnswerError(_("the table should have {n} rows (pieces) of 4 numbers "
                             "(a_i, b_i, c_i, d_i); got shape {got}").format(n=n, got=values.shape))
     if close(values, correct):
-        return True, _("the table agrees with solve_natural_spline.")
+        return True, _("this is the coefficient table of the natural spline.")
     if close(values[:, ::-1], correct):
         return False, _("right numbers, reversed columns (that is scipy's order, highest power "
                         "first); the table is a_i, b_i, c_i, d_i in ascending powers of "
@@ -313,7 +313,7 @@ def natural_extrapolation(answer, x=NATURAL_X, y=NATURAL_Y, at=5):
         tangent = last.subs(nat.x, b) + sp.diff(last, nat.x).subs(nat.x, b) * (at_ - b)
     value = float(to_array(answer, (), _("your S value")))
     if close(value, float(tangent)):
-        return True, _("S beyond b is the tangent at b (symbolic.natural.tangent_continuation).")
+        return True, _("beyond b the natural spline is the tangent line at b (property 4).")
     if close(value, float(last.subs(nat.x, at_))):
         return False, _("that continues the last cubic; property 4 says that beyond b the "
                         "spline is the tangent line at x = b.")

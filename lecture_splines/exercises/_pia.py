@@ -54,7 +54,7 @@ def pia_step(answer, points=PIA_POINTS, degree=3):
     # e.g. "{what} should have shape ..."
     values = to_array(answer, Q.shape, _("your P^1"))
     if close(values, correct):
-        return True, _("P^1 agrees with pia_fit(points, max_iter=1).history[1].")
+        return True, _("this is P^1, the control points after one PIA step.")
     if close(values, Q):
         return False, _("that is P^0 = Q; one step moves every control point by its residual.")
     if close(values, Q - (Q - N @ Q)):
@@ -79,7 +79,7 @@ def pia_rate(answer, points=PIA_POINTS, degree=3):
     # e.g. "{what} should have shape ..."
     value = _number(answer, _("your rate"))
     if _near(value, s.rho):
-        return True, _("rho(I - N) agrees with pia_spectrum(points).rho; the residual shrinks "
+        return True, _("this is rho(I - N); the residual shrinks "
                        "by this factor per step.")
     if _near(value, s.lambda_max) or _near(value, max(abs(s.eigenvalues))):
         return False, _("that is the spectral radius of N itself; the error of PIA is multiplied "
@@ -93,7 +93,7 @@ def pia_rate(answer, points=PIA_POINTS, degree=3):
     if value >= 1 or value < 0:
         return False, _("a spectral radius is >= 0, and PIA converges, so rho(I - N) < 1: take "
                         "the largest |1 - lambda| over the eigenvalues lambda of N.")
-    return False, _("not rho(I - N): compute the eigenvalues lambda of N (numpy.linalg.eigvals) "
+    return False, _("not rho(I - N): compute the eigenvalues lambda of N "
                     "and take the largest |1 - lambda|.")
 
 
@@ -126,7 +126,7 @@ def pia_iterations(answer, points=PIA_POINTS, degree=3, factor=1e-6):
     value = int(value)
     if value == k:
         return True, _("rho^k <= {factor:g} needs k = log({factor:g}) / log(rho) steps, rounded "
-                       "up (pia_fit shows how close the prediction is).").format(factor=factor)
+                       "up (the PIA demo shows how close the prediction is).").format(factor=factor)
     if value < 0:
         return False, _("a negative count: log(rho) < 0, so dividing by it flips the "
                         "inequality rho^k <= factor.")
@@ -156,7 +156,7 @@ def pia_optimal_weight(answer, points=PIA_POINTS, degree=3):
     # e.g. "{what} should have shape ..."
     value = _number(answer, _("your omega"))
     if _near(value, s.omega_opt):
-        return True, _("omega* agrees with pia_spectrum(points).omega_opt; the rate drops "
+        return True, _("this is the optimal weight omega*; the rate drops "
                        "from {rho:.4f} to {rho_opt:.4f}.").format(rho=s.rho, rho_opt=s.rho_opt)
     if not 0 < value < 2:
         return False, _("with omega outside (0, 2) PIA diverges: |1 - omega lambda_max| >= 1 "
