@@ -216,3 +216,46 @@ def test_correct_answers_are_confirmed_in_the_course_words():
     for res in results:
         assert res.ok, res
         assert not _PACKAGE_NAMES.search(res.message), res.message
+
+
+# --- stated precision ---------------------------------------------------------------
+
+def _c_values():
+    from lecture_splines.symbolic import natural as nat
+    sol = nat.solve_natural_spline([0, 1, 3, 4], [0, 1, 0, 1])
+    return [float(v) for v in sol.coefficients[:, 2]] + [0.0]
+
+
+def test_enough_digits_pass_and_fewer_get_close_not_a_method_hint():
+    from lecture_splines.exercises import _core as core
+    c = _c_values()
+    assert check.natural_c_values([round(v, 5) for v in c]).ok
+    assert check.natural_c_values([float(f"{v:.{core.DIGITS}g}") for v in c]).ok
+    res = check.natural_c_values([round(v, 2) for v in c])
+    assert not res.ok and res.message.startswith("close: give at least 4 significant digits")
+    assert "solve" not in res.message and "row" not in res.message
+    assert not check.natural_c_values([v + 0.2 for v in c[1:-1]]).ok
+    assert "close" not in check.natural_c_values([1, 2]).message
+
+
+def test_precision_in_other_tasks():
+    import numpy as np
+    from lecture_splines import bspline as bs, pia
+    from lecture_splines.exercises import _bspline, _pia
+    Q = np.asarray(_bspline.BSPLINE_POINTS, dtype=float)
+    u = bs.parameters(Q, "chord")
+    assert check.chord_parameters(np.round(u, 4)).ok
+    assert "close: give at least" in check.chord_parameters(np.round(u, 2)).message
+    P = np.asarray(_pia.PIA_POINTS, dtype=float)
+    rho = pia.pia_spectrum(P).rho
+    assert check.pia_rate(round(rho, 3)).ok
+    assert "close: give at least 3" in check.pia_rate(round(rho, 2) + 0.001).message
+
+
+def test_a_wrong_averaging_window_is_named_not_a_wrong_length():
+    import numpy as np
+    u = np.array([0, 0.1, 0.3, 0.5, 0.6, 0.8, 1])
+    two = [u[j:j + 2].mean() for j in range(1, 5)]
+    for answer in (two, [0] * 4 + two + [1] * 4):
+        res = check.averaged_knots(answer)
+        assert not res.ok and "you averaged 2 consecutive parameters" in res.message, res

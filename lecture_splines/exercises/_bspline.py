@@ -13,7 +13,7 @@ import numpy as np
 from .. import bspline as bs
 from ..i18n import N_, ngettext
 from ..i18n import gettext as _
-from ._core import checker, close, join_names, task_data, to_array
+from ._core import DIGITS, checker, join_names, like, precision, significant, task_data, to_array
 
 __all__ = [
     "BSPLINE_POINTS",
@@ -40,16 +40,18 @@ def chord_parameters(answer, points=BSPLINE_POINTS):
     # TRANSLATORS: the subject of _core's messages about an unreadable answer,
     # e.g. "{what} should have shape ..."
     values = to_array(answer, (len(Q),), _("your parameters"))
-    if close(values, correct):
+    if significant(values, correct, DIGITS):
         return True, _("these are the chord-length parameters u_k (NURBS Book eq. 9.5).")
-    if close(values, bs.parameters(Q, "uniform")):
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
+    if like(values, bs.parameters(Q, "uniform")):
         return False, _("these are equally spaced (uniform) parameters; chord length spaces "
                         "u_k like the distances |Q_k - Q_{k-1}| between the points.")
-    if close(values, bs.parameters(Q, "centripetal")):
+    if like(values, bs.parameters(Q, "centripetal")):
         return False, _("these are centripetal parameters (square roots of the distances); "
                         "chord length uses the distances themselves.")
     d = np.linalg.norm(np.diff(Q, axis=0), axis=1)
-    if close(values / values[-1] if values[-1] else values, correct):
+    if like(values / values[-1] if values[-1] else values, correct):
         return False, _("right spacing, but not normalised: divide by the total length so that "
                         "u_0 = 0 and u_n = 1.")
     if values[0] != 0 or not np.isclose(values[-1], 1):
@@ -57,7 +59,7 @@ def chord_parameters(answer, points=BSPLINE_POINTS):
     if np.any(np.diff(values) <= 0):
         return False, _("parameters must increase along the points.")
     sq = np.concatenate([[0], np.cumsum(d**2)])
-    if close(values, sq / sq[-1]):
+    if like(values, sq / sq[-1]):
         return False, _("you used squared distances; chord length uses |Q_k - Q_{k-1}| itself.")
     return False, _("not the chord-length parameters: u_k - u_{k-1} = |Q_k - Q_{k-1}| / d, "
                     "d the total length of the polygon.")
@@ -74,11 +76,17 @@ def averaged_knots(answer, params=KNOT_PARAMS, degree=3):
     # TRANSLATORS: the subject of _core's messages about an unreadable answer,
     # e.g. "{what} should have shape ..."
     values = to_array(answer, None, _("your knot vector")).ravel()
-    if values.size == n - p and close(values, correct[p + 1 : n + 1]):
+    if values.size == n - p and significant(values, correct[p + 1 : n + 1], DIGITS):
         return True, _("these are the interior knots by averaging (NURBS Book eq. 9.8); the "
                        "full vector adds {copies} copies of u_0 in front and of u_n at the "
                        "end.").format(copies=p + 1)
+    if values.size == n - p and (near := precision(values, correct[p + 1 : n + 1], DIGITS)):
+        return near
     if values.size != correct.size:
+        width = _window(values, u, p)
+        if width is not None:
+            return False, _("you averaged {width} consecutive parameters; average p = {p} "
+                            "of them.").format(width=width, p=p)
         if values.size == u.size + 2 * p:
             return False, _("your vector has the parameters inside instead of averages: with "
                             "n + 1 = {count} parameters and degree {p} there are only n - p = "
@@ -87,24 +95,41 @@ def averaged_knots(answer, params=KNOT_PARAMS, degree=3):
         return False, _("a clamped knot vector for n + 1 = {count} points and degree {p} has "
                         "n + p + 2 = {knots} knots; yours has {yours}.").format(
                             count=n + 1, p=p, knots=n + p + 2, yours=values.size)
-    if close(values, correct):
+    if significant(values, correct, DIGITS):
         return True, _("this is the knot vector by averaging (NURBS Book eq. 9.8).")
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
     msgs = []
-    if not (close(values[: p + 1], u[0]) and close(values[n + 1 :], u[-1])):
+    if not (like(values[: p + 1], np.full(p + 1, u[0]))
+            and like(values[n + 1 :], np.full(values.size - n - 1, u[-1]))):
         msgs.append(_("the ends: a clamped vector repeats u_0 and u_n {copies} = p + 1 "
                       "times").format(copies=p + 1))
     inner = values[p + 1 : n + 1]
     want = correct[p + 1 : n + 1]
-    if not close(inner, want):
+    if not significant(inner, want, DIGITS):
         msgs.append(_interior_hint(inner, u, p))
     return False, "; ".join(msgs) + "."
+
+
+def _window(values, u, p):
+    """The window width w != p whose averages are the student's interior knots, if any
+    (with or without the repeated end knots around them)."""
+    n = u.size - 1
+    inner = values[(values > u[0] + 1e-9) & (values < u[-1] - 1e-9)]
+    for width in range(2, n + 1):  # width 1: the parameters themselves (a hint of its own)
+        if width == p:
+            continue
+        cand = np.array([u[j : j + width].mean() for j in range(1, n - width + 1)])
+        if cand.size and inner.size == cand.size and like(inner, cand):
+            return width
+    return None
 
 
 def _interior_hint(inner, u, p):
     m = inner.size  # n - p interior knots
     n = u.size - 1
     for j0 in range(n + 1 - m + 1):
-        if close(inner, u[j0 : j0 + m]):
+        if like(inner, u[j0 : j0 + m]):
             return _("the interior knots are parameters themselves; each interior knot is the "
                      "average of p = {p} consecutive parameters").format(p=p)
     for width in range(1, p + 3):
@@ -112,7 +137,7 @@ def _interior_hint(inner, u, p):
             if m - 1 + start + width > u.size:  # the last window would run off the end
                 continue
             cand = [u[j + start : j + start + width].mean() for j in range(m)]
-            if close(inner, cand):
+            if like(inner, cand):
                 if width != p:
                     return _("you averaged {width} consecutive parameters; average p = {p} "
                              "of them").format(width=width, p=p)
@@ -136,18 +161,20 @@ def collocation_row(answer, points=BSPLINE_POINTS, k=1, degree=3):
     # TRANSLATORS: the subject of _core's messages about an unreadable answer,
     # e.g. "{what} should have shape ..."
     values = to_array(answer, (N.shape[1],), _("your row {k}").format(k=k))
-    if close(values, N[k]):
+    if significant(values, N[k], DIGITS):
         return True, _("this is row {k} of the collocation matrix N (NURBS Book section "
                        "9.2.1).").format(k=k)
-    others = [j for j in range(N.shape[0]) if j != k and close(values, N[j])]
+    if (near := precision(values, N[k], DIGITS)) is not None:
+        return near
+    others = [j for j in range(N.shape[0]) if j != k and like(values, N[j])]
     if others:
         return False, _("that is row {j}, the one of u_{j}; row {k} is for u_{k}.").format(
             j=others[0], k=k)
-    if close(values, N[:, k]):
+    if like(values, N[:, k]):
         return False, _("that is a column: row k holds N_{0,p}(u_k), ..., N_{n,p}(u_k), all "
                         "basis functions at one parameter.")
     uniform = bs.parameters(Q, "uniform")[k]
-    if close(values, bs.collocation_matrix([uniform], U, degree, format="dense")[0]):
+    if like(values, bs.collocation_matrix([uniform], U, degree, format="dense")[0]):
         return False, _("you evaluated at the uniform parameter u = {uniform:g}; this task "
                         "uses the chord-length parameters of task 1.").format(uniform=uniform)
     if np.allclose(values, 0) and np.isclose(u[k], U[-1]):
@@ -159,7 +186,7 @@ def collocation_row(answer, points=BSPLINE_POINTS, k=1, degree=3):
     if np.allclose(values, 0):
         return False, _("a row of zeros: some N_{i,0} must be 1 at u_k (the one whose "
                         "interval [U_i, U_(i+1)) holds u_k); find that span first.")
-    if abs(values.sum() - 1) > 1e-6:
+    if abs(values.sum() - 1) > 5e-3:
         return False, _("your row adds up to {total:.6g}; B-spline basis functions form "
                         "a partition of unity, so every row adds up to 1.").format(
                             total=values.sum())
@@ -183,20 +210,22 @@ def control_points(answer, points=BSPLINE_POINTS, degree=3):
     # e.g. "{what} should have shape ..."
     values = to_array(answer, Q.shape, _("your control points"))
     correct = curve.control_points
-    if close(values, correct):
+    if significant(values, correct, DIGITS):
         return True, _("these are the control points P of the interpolating curve: N P = Q (NURBS Book "
                        "A9.1).")
-    if close(values, Q):
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
+    if like(values, Q):
         return False, _("these are the data points: a B-spline curve does not pass through its "
                         "control points, so P comes from solving N P = Q.")
-    if close(values, bs.interpolate_bspline(Q, degree, "uniform").control_points):
+    if like(values, bs.interpolate_bspline(Q, degree, "uniform").control_points):
         return False, _("you used uniform parameters; this task uses chord-length parameters "
                         "(task 1) and their averaged knots.")
     u, U = curve.params, curve.knots
     N = bs.collocation_matrix(u, U, degree, format="dense")
-    if close(values, np.linalg.solve(N.T, Q)):
+    if like(values, np.linalg.solve(N.T, Q)):
         return False, _("you solved with N transposed: row k of N belongs to data point Q_k.")
-    bad = [f"P_{i}" for i in range(len(Q)) if not close(values[i], correct[i])]
+    bad = [f"P_{i}" for i in range(len(Q)) if not significant(values[i], correct[i], DIGITS)]
     return False, ngettext("{names} is off: the curve through your P misses the data points; "
                            "solve N P = Q with N from task 3.",
                            "{names} are off: the curve through your P misses the data points; "

@@ -16,7 +16,8 @@ from ..symbolic import catmull_rom as cr
 from ..i18n import N_, ngettext
 from ..i18n import gettext as _
 from ._parse import NotAnAnswer, parse_answer
-from ._core import AnswerError, checker, close, join_names, same, task_data, to_array, to_expr
+from ._core import (DIGITS, AnswerError, checker, close, join_names, like, precision, same,
+                    significant, task_data, to_array, to_expr)
 
 __all__ = [
     "CR_POINTS",
@@ -227,9 +228,14 @@ def catmull_rom_matrix(answer, tau=None):
             raise AnswerError(_("with a number for tau, M has number entries"))
 
         def eq(a, b):
-            return close(float(a), float(b))
+            return significant(float(a), float(b), DIGITS)
     if all(eq(A[i, j], M[i, j]) for i in range(4) for j in range(4)):
         return True, _("M(tau) agrees with the derivation from the four conditions of a segment.")
+    if tau is not None:
+        near = precision(np.array(A.tolist(), dtype=float), np.array(M.tolist(), dtype=float),
+                         DIGITS)
+        if near is not None:
+            return near
     if all(eq(A[j, i], M[i, j]) for i in range(4) for j in range(4)):
         return False, _("this is M transposed: row k must hold the weights of c_k, and "
                         "column j the weight of the j-th point p_{i-2}, p_{i-1}, p_i, p_{i+1}.")
@@ -253,9 +259,9 @@ def catmull_rom_matrix(answer, tau=None):
     if notes:
         msg += _(" ({notes} — the printed slide lost some tau's, derive it yourself)").format(
             notes="; ".join(notes))
-    if not close(sums[0], 1):
+    if abs(sums[0] - 1) > 1e-3:
         msg += _(". Note: row c0 must add up to 1, because p(0) = p_{i-1}")
-    elif not close(sums[1:], 0):
+    elif np.max(np.abs(sums[1:])) > 1e-3:
         msg += _(". Note: rows c1..c3 must add up to 0 (moving all four points by the same "
                  "vector only moves c0)")
     return False, msg + "."
@@ -273,24 +279,26 @@ def catmull_rom_basis_values(answer, u=0.5, tau=0.5):
         correct = _basis_at(u, tau)
         others = {o: _basis_at(u, o) for o in (0, 0.5, 1) if o != tau}
     values = to_array(answer, (4,), _("your [b1, b2, b3, b4]"))
-    if close(values, correct):
+    if significant(values, correct, DIGITS):
         return True, _("b1..b4 at u = {u}, tau = {tau} agree with "
                        "the basis functions of the lecture.").format(u=f"{u:g}", tau=f"{tau:g}")
-    if close(values[::-1], correct) and not close(correct[::-1], correct):
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
+    if like(values[::-1], correct) and not close(correct[::-1], correct):
         return False, _("the right numbers in the wrong order: b1 is the weight of p_{i-2}, b4 "
                         "of p_{i+1}.")
     for other, vals in others.items():
-        if close(values, vals):
+        if like(values, vals):
             return False, _("these are the values for tau = {other}; this task has tau = "
                             "{tau}.").format(other=f"{other:g}", tau=f"{tau:g}")
     total = values.sum()
     hint = _("evaluate M(tau)^T [1, u, u^2, u^3]^T at u = {u} and tau = {tau} "
              "(b_j is column j of M, read as a polynomial in u)").format(u=f"{u:g}", tau=f"{tau:g}")
-    if abs(total - 1) > 1e-9:
+    if abs(total - 1) > 5e-3:
         return False, _("your four weights add up to {total}, but they must add up to 1 "
                         "(a point of the curve is an affine combination of the points); "
                         "{hint}.").format(total=f"{total:.6g}", hint=hint)
-    wrong = [f"b{j + 1}" for j in range(4) if not np.isclose(values[j], correct[j])]
+    wrong = [f"b{j + 1}" for j in range(4) if not significant(values[j], correct[j], DIGITS)]
     return False, ngettext("{names} is off; {hint}.", "{names} are off; {hint}.",
                            len(wrong)).format(names=join_names(wrong), hint=hint)
 
@@ -306,15 +314,17 @@ def catmull_rom_point(answer, points=CR_POINTS, tau=0.5, t=1.5):
         curve = CatmullRom(P, tau=tau)
         correct = curve(t)
     value = to_array(answer, (P.shape[1],), _("your point"))
-    if close(value, correct):
+    if significant(value, correct, DIGITS):
         return True, _("this is the point p({t}) of the Catmull-Rom curve with tension tau = {tau}.").format(
             t=f"{t:g}", tau=f"{tau:g}")
     j = int(min(np.floor(t), curve.n_segments - 1))
-    if close(value, (P[j] + P[j + 1]) / 2):
+    if (near := precision(value, correct, DIGITS)) is not None:
+        return near
+    if like(value, (P[j] + P[j + 1]) / 2):
         return False, _("that is the midpoint of the chord between the two points; the curve "
                         "bends: use the four points p_{i-2}..p_{i+1} of the segment and M(tau).")
     for other in range(curve.n_segments):
-        if other != j and close(value, curve(other + t - j)):
+        if other != j and like(value, curve(other + t - j)):
             return False, _("that is the middle of another segment: the segment from p_{j} to "
                             "p_{next} is the one with p_{{i-1}} = p_{j} and p_i = "
                             "p_{next}.").format(j=j, next=j + 1)

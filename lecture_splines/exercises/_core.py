@@ -605,6 +605,42 @@ def close(a, b, rtol: float = 1e-6, atol: float = 1e-9) -> bool:
     return bool(np.allclose(a, b, rtol=rtol, atol=atol))
 
 
+#: Significant digits a numeric answer needs unless the task states otherwise.
+DIGITS = 4
+
+
+def significant(a, b, digits: int = DIGITS) -> bool:
+    """Is ``a`` the exact ``b`` rounded to ``digits`` significant digits (or better)?
+
+    Each entry may be off by half a unit of its ``digits``-th significant digit; an
+    entry that is 0 (or tiny beside the others) is measured against a thousandth of the
+    largest entry."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    if a.shape != b.shape:
+        return False
+    if b.size == 0:
+        return True
+    largest = float(np.max(np.abs(b)))
+    scale = np.maximum(np.abs(b), 1e-3 * largest)
+    return bool(np.all(np.abs(a - b) <= 5 * 10.0 ** -digits * scale * (1 + 1e-9) + 1e-12))
+
+
+def like(a, b) -> bool:
+    """Do ``a`` and ``b`` agree to 3 significant digits? (recognising a typical mistake
+    in an answer rounded by hand)"""
+    return significant(a, b, 3)
+
+
+def precision(a, b, digits: int = DIGITS):
+    """``(False, message)`` when ``a`` is ``b`` to fewer than ``digits`` (but at least 2)
+    significant digits, else None."""
+    if digits > 2 and significant(a, b, 2):
+        return False, _("close: give at least {n} significant digits (or the exact "
+                        "fraction).").format(n=digits)
+    return None
+
+
 def join_names(names: list[str]) -> str:
     """'a', 'a and b', 'a, b and c'."""
     names = list(names)

@@ -16,7 +16,8 @@ import sympy as sp
 from ..symbolic import natural as nat
 from ..i18n import N_, ngettext
 from ..i18n import gettext as _
-from ._core import AnswerError, checker, close, join_names, same, task_data, to_array, to_expr
+from ._core import (DIGITS, AnswerError, checker, join_names, like, precision, same,
+                    significant, task_data, to_array, to_expr)
 
 __all__ = [
     "NATURAL_X",
@@ -240,19 +241,21 @@ def natural_c_values(answer, x=NATURAL_X, y=NATURAL_Y):
         raise AnswerError(_("give c_0..c_{n} ({all} numbers) or the inner c_1..c_{inner} "
                             "({inner} numbers); got {got}").format(n=n, all=n + 1, inner=n - 1,
                                                                    got=values.size))
-    if close(values, correct):
+    if significant(values, correct, DIGITS):
         return True, _("these are the c_i of the natural spline (all 4n conditions "
                        "solved exactly).")
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
     if abs(values[0]) > 1e-12 or abs(values[-1]) > 1e-12:
         return False, _("a natural spline has S''(a) = S''(b) = 0, so c_0 and c_n must be 0 "
                         "(solve the small system for the inner c's only).")
-    if close(values, 2 * correct):
+    if like(values, 2 * correct):
         return False, _("these are the second derivatives S''(x_i); with S_i(x) = a_i + b_i "
                         "(x - x_i) + c_i (x - x_i)^2 + ... the c_i are half of them.")
-    if close(values, -correct):
+    if like(values, -correct):
         return False, _("the signs are flipped: check the sign of the right-hand side of your "
                         "rows.")
-    if close(values, swapped):
+    if like(values, swapped):
         return False, _("you swapped h_{{i-1}} and h_i in the rows: here the steps differ "
                         "(h = {steps}), so it matters which interval each c belongs to.").format(
             steps=_steps(xs))
@@ -279,9 +282,11 @@ def natural_coefficients(answer, x=NATURAL_X, y=NATURAL_Y):
     if values.shape != (n, 4):
         raise AnswerError(_("the table should have {n} rows (pieces) of 4 numbers "
                             "(a_i, b_i, c_i, d_i); got shape {got}").format(n=n, got=values.shape))
-    if close(values, correct):
+    if significant(values, correct, DIGITS):
         return True, _("this is the coefficient table of the natural spline.")
-    if close(values[:, ::-1], correct):
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
+    if like(values[:, ::-1], correct):
         return False, _("right numbers, reversed columns (that is scipy's order, highest power "
                         "first); the table is a_i, b_i, c_i, d_i in ascending powers of "
                         "(x - x_i).")
@@ -292,7 +297,7 @@ def natural_coefficients(answer, x=NATURAL_X, y=NATURAL_Y):
         "c": _("the c_i are those of task 3"),
         "d": _("d_i from S_i''(x_{i+1}) = 2 c_{i+1}"),
     }
-    bad = [k for k in range(4) if not close(values[:, k], correct[:, k])]
+    bad = [k for k in range(4) if not significant(values[:, k], correct[:, k], DIGITS)]
     return False, ngettext("column {names} is off: {hints} (with h_i = x_{{i+1}} - x_i).",
                            "columns {names} are off: {hints} (with h_i = x_{{i+1}} - x_i).",
                            len(bad)).format(names=join_names([cols[k] for k in bad]),
@@ -312,12 +317,14 @@ def natural_extrapolation(answer, x=NATURAL_X, y=NATURAL_Y, at=5):
             raise ValueError(f"at must lie beyond the last node {xs[-1]:g}, got {at!r}")
         tangent = last.subs(nat.x, b) + sp.diff(last, nat.x).subs(nat.x, b) * (at_ - b)
     value = float(to_array(answer, (), _("your S value")))
-    if close(value, float(tangent)):
+    if significant(value, float(tangent), DIGITS):
         return True, _("beyond b the natural spline is the tangent line at b (property 4).")
-    if close(value, float(last.subs(nat.x, at_))):
+    if (near := precision(value, float(tangent), DIGITS)) is not None:
+        return near
+    if like(value, float(last.subs(nat.x, at_))):
         return False, _("that continues the last cubic; property 4 says that beyond b the "
                         "spline is the tangent line at x = b.")
-    if close(value, float(last.subs(nat.x, b))):
+    if like(value, float(last.subs(nat.x, b))):
         return False, _("that is S(b): beyond b the spline is not constant but follows the "
                         "tangent at b, with slope S'(b).")
     return False, _("beyond b the spline is the tangent line at b: S(b) + S'(b) (x - b); "

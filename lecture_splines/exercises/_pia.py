@@ -15,7 +15,7 @@ from .. import bspline as bs
 from .. import pia
 from ..i18n import N_
 from ..i18n import gettext as _
-from ._core import checker, close, task_data, to_array
+from ._core import DIGITS, checker, like, precision, significant, task_data, to_array
 
 __all__ = ["PIA_POINTS", "pia_iterations", "pia_optimal_weight", "pia_rate", "pia_step"]
 
@@ -53,17 +53,19 @@ def pia_step(answer, points=PIA_POINTS, degree=3):
     # TRANSLATORS: the subject of _core's messages about an unreadable answer,
     # e.g. "{what} should have shape ..."
     values = to_array(answer, Q.shape, _("your P^1"))
-    if close(values, correct):
+    if significant(values, correct, DIGITS):
         return True, _("this is P^1, the control points after one PIA step.")
-    if close(values, Q):
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
+    if like(values, Q):
         return False, _("that is P^0 = Q; one step moves every control point by its residual.")
-    if close(values, Q - (Q - N @ Q)):
+    if like(values, Q - (Q - N @ Q)):
         return False, _("wrong direction: the step adds the residual Q_i - C(u_i), moving each "
                         "control point towards its data point.")
-    if close(values, N @ Q):
+    if like(values, N @ Q):
         return False, _("that is the curve at the parameters, C^0(u_i) = N P^0; the new control "
                         "points are P^0 plus the residuals Q - N P^0.")
-    if close(values, Q + (Q - N.T @ Q)):
+    if like(values, Q + (Q - N.T @ Q)):
         return False, _("you used N transposed: row i of N gives the curve point C(u_i).")
     return False, _("not P^1: compute the curve points C^0(u_i) = N P^0, the residuals "
                     "Q - C^0(u_i), and add them to P^0.")
@@ -81,6 +83,8 @@ def pia_rate(answer, points=PIA_POINTS, degree=3):
     if _near(value, s.rho):
         return True, _("this is rho(I - N); the residual shrinks "
                        "by this factor per step.")
+    if (near := precision(value, s.rho, 3)) is not None:
+        return near
     if _near(value, s.lambda_max) or _near(value, max(abs(s.eigenvalues))):
         return False, _("that is the spectral radius of N itself; the error of PIA is multiplied "
                         "by I - N each step, so take the eigenvalues of I - N.")
@@ -158,6 +162,8 @@ def pia_optimal_weight(answer, points=PIA_POINTS, degree=3):
     if _near(value, s.omega_opt):
         return True, _("this is the optimal weight omega*; the rate drops "
                        "from {rho:.4f} to {rho_opt:.4f}.").format(rho=s.rho, rho_opt=s.rho_opt)
+    if (near := precision(value, s.omega_opt, 3)) is not None:
+        return near
     if not 0 < value < 2:
         return False, _("with omega outside (0, 2) PIA diverges: |1 - omega lambda_max| >= 1 "
                         "since lambda_max = 1.")
