@@ -112,7 +112,7 @@ def test_polish_numbers(polish):
     assert parse_answer("[1, 2]", {}) == [1, 2]
     assert check.natural_condition_count("[20,18]", n=5).ok  # two numbers, not 20.18
     assert check.natural_condition_count("20; 18", n=5).ok
-    with pytest.raises(NotAnAnswer, match="next to each other"):
+    with pytest.raises(NotAnAnswer, match="dwie liczby obok siebie"):
         parse_answer("2 3", {})
 
 
@@ -259,3 +259,54 @@ def test_a_wrong_averaging_window_is_named_not_a_wrong_length():
     for answer in (two, [0] * 4 + two + [1] * 4):
         res = check.averaged_knots(answer)
         assert not res.ok and "you averaged 2 consecutive parameters" in res.message, res
+
+
+# --- per-student data: at least 10^4 data sets per task ---------------------------
+
+def _tasks():
+    from lecture_splines.exercises import data
+    return {
+        "01 task 1": (data.natural, lambda d: d.n),
+        "01 task 2": (data.natural, lambda d: (d.xi[1] - d.xi[0], d.xi[2] - d.xi[1], d.yi)),
+        "01 tasks 3-5": (data.natural, lambda d: (d.x, d.y, d.at)),
+        "02 tasks 1-3": (data.catmull_rom, lambda d: d.tau),
+        "02 task 4": (data.catmull_rom, lambda d: (d.u, d.tau_b)),
+        "02 task 5": (data.catmull_rom, lambda d: (d.points, d.tau, d.t)),
+        "03 tasks 1, 3, 4": (data.bspline, lambda d: (d.points, d.k)),
+        "03 task 2": (data.bspline, lambda d: d.params),
+        "04 tasks 1-4": (data.pia, lambda d: (d.points, d.factor)),
+    }
+
+
+@pytest.mark.parametrize("task", list(_tasks()))
+def test_every_data_task_has_at_least_ten_thousand_data_sets(task):
+    """The number of distinct data sets estimated from coincidences among 3000 ids
+    (k ids drawn from N equally likely sets share about k(k-1)/2/N pairs)."""
+    from collections import Counter
+    fn, project = _tasks()[task]
+    k = 3000
+    counts = Counter(project(fn(f"s{100000 + j}")) for j in range(k))
+    pairs = sum(c * (c - 1) // 2 for c in counts.values())
+    estimate = float("inf") if pairs == 0 else k * (k - 1) / 2 / pairs
+    assert estimate >= 1e4, (task, estimate, counts.most_common(3))
+
+
+def test_the_row_and_the_coefficients_with_the_students_numbers():
+    from lecture_splines.exercises import data
+    d = data.natural("s1")
+    (h0, h1), y = (d.xi[1] - d.xi[0], d.xi[2] - d.xi[1]), d.yi
+    r = 3 * ((y[2] - y[1]) / h1 - (y[1] - y[0]) / h0)
+    assert check.natural_tridiagonal_row([h0, 2 * (h0 + h1), h1, r], xi=d.xi, yi=d.yi).ok
+    assert check.natural_tridiagonal_row([-h0, -2 * (h0 + h1), -h1, -r], xi=d.xi, yi=d.yi).ok
+    res = check.natural_tridiagonal_row([h1, 2 * (h0 + h1), h0, r], xi=d.xi, yi=d.yi)
+    assert not res.ok and "swapped" in res.message
+    general = "h_im1*c_im1 + 2*(h_im1 + h_i)*c_i + h_i*c_ip1 = 3*((y_ip1 - y_i)/h_i - (y_i - y_im1)/h_im1)"
+    assert not check.natural_tridiagonal_row(general, xi=d.xi, yi=d.yi).ok
+    assert check.natural_tridiagonal_row(general).ok  # without data: the derivation itself
+    c = data.catmull_rom("s1")
+    t = c.tau
+    c2 = f"3*(p_i - p_im1) - {t}*(p_ip1 - p_im1) - 2*{t}*(p_i - p_im2)"
+    assert check.catmull_rom_c2(c2, tau=t).ok
+    assert check.catmull_rom_c3("p_i - c0 - c1 - c2", tau=t).ok
+    assert not check.catmull_rom_c2(c2.replace(str(t), "tau"), tau=t).ok
+    assert "tau = 1/2" in check.catmull_rom_c2(c2.replace(str(t), "0.5"), tau=t).message

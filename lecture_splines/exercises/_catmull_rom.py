@@ -140,7 +140,58 @@ def _weight_report(k: int, answer: dict, correct: dict) -> str:
     return "; ".join(parts) + "."
 
 
-def _check_coefficient(k: int, answer):
+def _with_tension(k: int, answer, tau):
+    """c_k at the task's tension: the weights are numbers (4 significant digits)."""
+    what = _("your c{k}").format(k=k)
+    t = sp.nsimplify(tau)
+    names = dict(NAMES)
+    names.update({f"c{j}": cr.c[j] for j in range(k)})
+    with task_data("the derivation, tau"):
+        derived = {c: sp.expand(e.subs(cr.tau, t))
+                   for c, e in cr.catmull_rom_coefficients().items()}
+        variants = [(hint, {c: sp.expand(e.subs(cr.tau, t)) for c, e in v.items()})
+                    for hint, v in _variants()]
+        at_half = {c: sp.expand(e.subs(cr.tau, sp.Rational(1, 2)))
+                   for c, e in cr.catmull_rom_coefficients().items()}
+    expr = to_expr(answer, names, ALIASES, what)
+    if expr.has(cr.tau):
+        raise AnswerError(_("put your tension tau = {tau} in: the weights of c{k} are "
+                            "numbers").format(tau=f"{float(tau):g}", k=k))
+    expr = sp.expand(expr.subs({cr.c[j]: derived[cr.c[j]] for j in range(k)}))
+    weights = _weights(expr, what)
+    correct = _weights(derived[cr.c[k]], "c")
+    vals = np.array([float(weights[p]) for p in cr.points])
+    want = np.array([float(correct[p]) for p in cr.points])
+    if weights[1] != 0:
+        return False, _("your {name} has a term without any point in it; every term must "
+                        "contain exactly one of the four points.").format(name=f"c{k}")
+    if significant(vals, want, DIGITS):
+        return True, _("c{k} agrees with the derivation from the four conditions of the "
+                       "segment, at tau = {tau}.").format(k=k, tau=f"{float(tau):g}")
+    if (near := precision(vals, want, DIGITS)) is not None:
+        return near
+    if like(vals, -want):
+        return False, _("{what} has the opposite sign: check the signs when you "
+                        "eliminate.").format(what=what)
+    for hint, variant in variants:
+        w = _weights(variant[cr.c[k]], "c")
+        if like(vals, np.array([float(w[p]) for p in cr.points])):
+            return False, _("{what} is not right: {hint}.").format(what=what, hint=_(hint))
+    half = _weights(at_half[cr.c[k]], "c")
+    if like(vals, np.array([float(half[p]) for p in cr.points])):
+        return False, _("these are the weights for tau = 1/2; this task has tau = "
+                        "{tau}.").format(tau=f"{float(tau):g}")
+    wrong = [p.name for p, v, w in zip(cr.points, vals, want) if not significant(v, w, DIGITS)]
+    return False, ngettext("the weight of {points} is off; solve the four conditions with "
+                           "your tau and read off the weight of each point.",
+                           "the weights of {points} are off; solve the four conditions with "
+                           "your tau and read off the weight of each point.",
+                           len(wrong)).format(points=join_names(wrong))
+
+
+def _check_coefficient(k: int, answer, tau=None):
+    if tau is not None:
+        return _with_tension(k, answer, tau)
     what = _("your c{k}").format(k=k)
     names = dict(NAMES)
     names.update({f"c{j}": cr.c[j] for j in range(k)})  # earlier c's may be used
@@ -170,17 +221,17 @@ def _check_coefficient(k: int, answer):
 
 
 @checker(N_("Catmull-Rom, task 1: c2"))
-def catmull_rom_c2(answer):
+def catmull_rom_c2(answer, tau=None):
     """Check c2 of a Catmull-Rom segment: an expression in p_im2, p_im1, p_i, p_ip1, tau
-    (c0, c1 allowed)."""
-    return _check_coefficient(2, answer)
+    (c0, c1 allowed). With a number ``tau`` the weights are numbers at that tension."""
+    return _check_coefficient(2, answer, tau)
 
 
 @checker(N_("Catmull-Rom, task 2: c3"))
-def catmull_rom_c3(answer):
+def catmull_rom_c3(answer, tau=None):
     """Check c3 of a Catmull-Rom segment: an expression in p_im2, p_im1, p_i, p_ip1, tau
-    (c0, c1, c2 allowed)."""
-    return _check_coefficient(3, answer)
+    (c0, c1, c2 allowed). With a number ``tau`` the weights are numbers at that tension."""
+    return _check_coefficient(3, answer, tau)
 
 
 def _matrix_entries(answer) -> list[list[sp.Expr]]:

@@ -133,14 +133,60 @@ def _swap_h(expr):
     return expr.xreplace({nat.h_im1: nat.h_i, nat.h_i: nat.h_im1})
 
 
+def _numeric_row(parts, correct, h) -> tuple[bool, str]:
+    """Row i with the task's numbers: four numbers, any nonzero multiple."""
+    symbols = set().union(*(sp.sympify(p).free_symbols for p in parts))
+    if symbols:
+        raise AnswerError(_("put your numbers in: with h_{{i-1}} = {h0:g} and h_i = {h1:g} and "
+                            "your y's the row has number entries (your row contains "
+                            "{names})").format(h0=h[0], h1=h[1], names=", ".join(
+                                sorted(s.name for s in symbols))))
+    vals = np.array([float(p) for p in parts])
+    want = np.array([float(q) for q in correct])
+    if np.all(vals[:3] == 0):
+        return False, _("your row has no unknowns in it: it needs c_{i-1}, c_i and c_{i+1}.")
+    if vals[1] == 0:
+        return False, _("the coefficient of c_i is 2 (h_{i-1} + h_i), never 0.")
+    scaled = vals * (want[1] / vals[1])
+    if significant(scaled, want, DIGITS):
+        return True, _("row i agrees with the derivation from the C1 condition at x_i.")
+    if (near := precision(scaled, want, DIGITS)) is not None:
+        return near
+    swapped = np.array([want[2], want[1], want[0], want[3]])
+    if h[0] != h[1] and like(scaled[:3], swapped[:3]):
+        return False, _("you swapped h_{i-1} and h_i on the left side: c_{i-1} belongs to the "
+                        "interval [x_{i-1}, x_i], whose length is h_{i-1}.")
+    if like(scaled[:3], want[:3]) and like(scaled[3], -want[3]):
+        return False, _("the left side is right but the right-hand side has the wrong sign: "
+                        "check the order in S'_{i-1}(x_i) = S'_i(x_i) when you move the y's over.")
+    if like(scaled[:3], want[:3]):
+        return False, _("the left side is right, but the right-hand side is off: recheck b_i "
+                        "from S_i(x_{i+1}) = y_{i+1} and b_{i-1} from S_{i-1}(x_i) = y_i.")
+    return False, _("the coefficients of your row do not fit the derived row: start from "
+                    "S'_{i-1}(x_i) = S'_i(x_i) and write b and d of both pieces with c's "
+                    "(d_i from S_i''(x_{i+1}) = 2 c_{i+1}, b_i from S_i(x_{i+1}) = y_{i+1}).")
+
+
 @checker(N_("natural spline, task 2: row i of the tridiagonal system"))
-def natural_tridiagonal_row(answer):
+def natural_tridiagonal_row(answer, xi=None, yi=None):
     """Check row i of the system for c_{i-1}, c_i, c_{i+1}: a list [lower, diag, upper,
     rhs] or an equation in h_im1, h_i, y_im1, y_i, y_ip1, c_im1, c_i, c_ip1. Any nonzero
-    multiple of the row is accepted."""
-    with task_data("the derivation"):
+    multiple of the row is accepted. With the three nodes ``xi`` = (x_{i-1}, x_i,
+    x_{i+1}) and values ``yi`` the row is asked for in numbers (4 significant digits)."""
+    with task_data("the derivation, xi, yi"):
         correct = _correct_row()
+        if xi is not None:
+            if yi is None or len(xi) != 3 or len(yi) != 3:
+                raise ValueError("xi and yi must be three nodes and three values")
+            h = (sp.nsimplify(xi[1]) - sp.nsimplify(xi[0]), sp.nsimplify(xi[2]) - sp.nsimplify(xi[1]))
+            if not (h[0] > 0 and h[1] > 0):
+                raise ValueError(f"xi must increase, got {xi!r}")
+            subs = {nat.h_im1: h[0], nat.h_i: h[1], nat.y_im1: sp.nsimplify(yi[0]),
+                    nat.y_i: sp.nsimplify(yi[1]), nat.y_ip1: sp.nsimplify(yi[2])}
+            correct = [sp.sympify(e).subs(subs) for e in correct]
     parts = _row_parts(answer)
+    if xi is not None:
+        return _numeric_row(parts, correct, (float(h[0]), float(h[1])))
     if all(p == 0 for p in parts[:3]):
         return False, _("your row has no unknowns in it: it needs c_{i-1}, c_i and c_{i+1}.")
     # The common factor, read off the first coefficient the student got nonzero.

@@ -97,11 +97,21 @@ def _rng(topic, typed):
     return sid, np.random.default_rng(seed(topic, sid))
 
 
+def _tension(rng, low=1, high=15000) -> float:
+    """A tension with four decimals in (0, 1.5), never the classic 0.5 (14 998 values)."""
+    while True:
+        k = int(rng.integers(low, high))
+        if k != 5000:
+            return k / 10000
+
+
 def natural(typed_id) -> TaskData:
-    """Data of the natural-spline assignment: ``n`` pieces (task 1), nodes ``x`` with
-    unequal integer steps and values ``y`` (tasks 3-5), ``at`` beyond the last node."""
+    """Data of the natural-spline assignment: ``n`` pieces (task 1, 10..20009), three
+    consecutive nodes ``xi`` with values ``yi`` for row i (task 2, unequal steps 1..9,
+    values -9..9), nodes ``x`` with unequal integer steps and values ``y`` (tasks 3-5),
+    ``at`` beyond the last node."""
     sid, rng = _rng("natural", typed_id)
-    n = int(rng.integers(4, 10))
+    n = int(rng.integers(10, 20010))
     while True:
         steps = rng.integers(1, 4, size=3)
         if len(set(steps.tolist())) >= 2:  # unequal steps: swapping h's is detectable
@@ -112,18 +122,28 @@ def natural(typed_id) -> TaskData:
         if len(set(np.diff(y) / steps)) > 1:  # not on one line (else all c_i are 0)
             break
     at = x[-1] + int(rng.integers(1, 3))
-    return TaskData(student_id=sid, n=n, x=x, y=y, at=at)
+    while True:
+        h = rng.integers(1, 10, size=2)
+        if h[0] != h[1]:
+            break
+    x0 = int(rng.integers(-5, 6))
+    xi = (x0, x0 + int(h[0]), x0 + int(h[0] + h[1]))
+    while True:
+        yi = tuple(int(v) for v in rng.integers(-9, 10, size=3))
+        if (yi[2] - yi[1]) * h[0] != (yi[1] - yi[0]) * h[1]:  # a nonzero right-hand side
+            break
+    return TaskData(student_id=sid, n=n, xi=xi, yi=yi, x=x, y=y, at=at)
 
 
 def catmull_rom(typed_id) -> TaskData:
-    """Data of the Catmull-Rom assignment: ``tau`` for M(tau) (task 3), ``u`` and
-    ``tau_b`` for the basis values (task 4), ``points`` and the parameter ``t`` on
-    the segment from points[1] to points[2] (task 5)."""
+    """Data of the Catmull-Rom assignment: the tension ``tau`` (four decimals in (0, 1.5),
+    not 0.5) for c2, c3 and M(tau) (tasks 1-3) and the curve (task 5), ``u`` (two
+    decimals) and ``tau_b`` for the basis values (task 4), ``points`` and the parameter
+    ``t`` on the segment from points[1] to points[2] (task 5)."""
     sid, rng = _rng("catmull_rom", typed_id)
-    taus = (0.2, 0.25, 0.3, 0.4, 0.6, 0.7, 0.75, 0.8)
-    tau = float(rng.choice(taus))
-    tau_b = float(rng.choice([t for t in taus if t != 0.5]))
-    u = float(rng.choice([0.25, 0.75]))
+    tau = _tension(rng)
+    tau_b = _tension(rng)
+    u = int(rng.integers(1, 100)) / 100
     while True:
         pts = rng.integers(-4, 5, size=(5, 2))
         if np.all(np.linalg.norm(np.diff(pts, axis=0), axis=1) > 0):
