@@ -310,3 +310,13 @@ def test_the_row_and_the_coefficients_with_the_students_numbers():
     assert check.catmull_rom_c3("p_i - c0 - c1 - c2", tau=t).ok
     assert not check.catmull_rom_c2(c2.replace(str(t), "tau"), tau=t).ok
     assert "tau = 1/2" in check.catmull_rom_c2(c2.replace(str(t), "0.5"), tau=t).message
+
+
+def test_the_count_for_many_pieces_is_quick_and_from_the_derivation():
+    from lecture_splines.exercises import _natural
+    from lecture_splines.symbolic import natural as nat
+    for n in (13, 17):
+        assert _natural._condition_count(n) == nat.condition_count(n)
+    t0 = time.perf_counter()
+    assert check.natural_condition_count((4 * 20009, 4 * 20009 - 2), n=20009).ok
+    assert time.perf_counter() - t0 < 2.0

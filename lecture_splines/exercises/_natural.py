@@ -44,11 +44,24 @@ PART_NAMES = (N_("the coefficient of c_{i-1}"), N_("the coefficient of c_i"),
 
 # --- task 1 --------------------------------------------------------------------
 
+@lru_cache(maxsize=None)
+def _condition_count(n: int) -> dict:
+    """The derivation's counts for n pieces. Every count is linear in n (per piece, per
+    interior node, or fixed), so for large n they are extrapolated from the derivation's
+    own counts for 3 and 4 pieces instead of building thousands of SymPy conditions."""
+    if n < 1:
+        raise ValueError(f"n must be a whole number >= 1, got {n!r}")
+    if n <= 12:
+        return nat.condition_count(n)
+    three, four = nat.condition_count(3), nat.condition_count(4)
+    return {key: three[key] + (four[key] - three[key]) * (n - 3) for key in three}
+
+
 @checker(N_("natural spline, task 1: unknowns and conditions"))
 def natural_condition_count(answer, n=5):
     """Check (number of unknowns, number of conditions from properties 1-3) for n pieces."""
     with task_data("n"):
-        count = nat.condition_count(n)
+        count = _condition_count(int(n))
     values = to_array(answer, (2,), _("your (unknowns, conditions)"))
     if not np.all(values == np.round(values)):
         return False, _("both counts are whole numbers.")

@@ -5,7 +5,7 @@ Each ``check.<task>(answer, **task_data)`` returns a
 answer is, it does not raise; for a wrong answer it says what is wrong and where to
 look, without giving the solution away. Answer strings are read by a whitelisted
 grammar (:mod:`._parse`), never evaluated, and a check gives up after
-``TIME_LIMIT`` seconds spent on the answer. Invalid *task* data (the keyword
+``TIME_LIMIT`` seconds spent on the answer (a watchdog thread, in any thread). Invalid *task* data (the keyword
 arguments, the lecturer's input) raises a ValueError naming the argument instead of
 being blamed on the answer. The keyword arguments take the seeded data of
 :mod:`lecture_splines.exercises.data`.
