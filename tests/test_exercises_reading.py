@@ -320,3 +320,49 @@ def test_the_count_for_many_pieces_is_quick_and_from_the_derivation():
     t0 = time.perf_counter()
     assert check.natural_condition_count((4 * 20009, 4 * 20009 - 2), n=20009).ok
     assert time.perf_counter() - t0 < 2.0
+
+
+# --- the same verdict for a value and for its plain-data form ------------------------
+
+def _plain(value):
+    import json
+    from lecture_splines.teaching import _runner
+    from lecture_splines.teaching.answers import decode
+    return decode(json.loads(json.dumps(_runner.encode(value))))
+
+
+def _cases():
+    import numpy as np
+    import sympy as sp
+    from fractions import Fraction
+    from lecture_splines.exercises import data
+    from lecture_splines.symbolic import catmull_rom as cr
+    d = data.natural("s1")
+    (h0, h1), y = (d.xi[1] - d.xi[0], d.xi[2] - d.xi[1]), d.yi
+    r = Fraction(3 * (y[2] - y[1]), h1) - Fraction(3 * (y[1] - y[0]), h0)
+    row = dict(xi=d.xi, yi=d.yi)
+    c = data.catmull_rom("s1")
+    t = sp.Float(c.tau)
+    c2 = (3 * (cr.p_i - cr.p_im1) - t * (cr.p_ip1 - cr.p_im1) - 2 * t * (cr.p_i - cr.p_im2))
+    eq = sp.Eq(h0 * sp.Symbol("c_im1") + 2 * (h0 + h1) * sp.Symbol("c_i")
+               + h1 * sp.Symbol("c_ip1"), sp.Rational(r.numerator, r.denominator))
+    return [
+        (check.natural_tridiagonal_row, [h0, 2 * (h0 + h1), h1, r], row),
+        (check.natural_tridiagonal_row, (h0, 2 * (h0 + h1), h1, r), row),
+        (check.natural_tridiagonal_row, np.array([h1, 2 * (h0 + h1), h0, float(r)]), row),
+        (check.natural_tridiagonal_row, eq, row),
+        (check.catmull_rom_c2, c2, dict(tau=c.tau)),
+        (check.catmull_rom_c2, c2.subs(t, sp.Float(0.5)), dict(tau=c.tau)),
+        (check.catmull_rom_c3, c2, dict(tau=c.tau)),
+        (check.natural_extrapolation, 2 ** 1728, {}),
+        (check.natural_extrapolation, sp.log(sp.log(sp.log(sp.log(sp.Rational(1, 2))))), {}),
+        (check.natural_extrapolation, sp.Integer(10) ** 309, {}),
+        (check.natural_condition_count, (4 * 20009, 4 * 20009 - 2), dict(n=20009)),
+        (check.natural_c_values, np.round(_c_values(), 2), {}),
+    ]
+
+
+def test_a_value_and_its_plain_data_get_the_same_verdict():
+    for fn, value, kwargs in _cases():
+        direct, plain = fn(value, **kwargs), fn(_plain(value), **kwargs)
+        assert (direct.ok, direct.status) == (plain.ok, plain.status), (fn.__name__, direct, plain)

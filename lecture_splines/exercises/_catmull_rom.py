@@ -162,7 +162,7 @@ def _with_tension(k: int, answer, tau):
     correct = _weights(derived[cr.c[k]], "c")
     vals = np.array([float(weights[p]) for p in cr.points])
     want = np.array([float(correct[p]) for p in cr.points])
-    if weights[1] != 0:
+    if weights[1].free_symbols or abs(float(weights[1])) > 1e-12:
         return False, _("your {name} has a term without any point in it; every term must "
                         "contain exactly one of the four points.").format(name=f"c{k}")
     if significant(vals, want, DIGITS):
