@@ -9,10 +9,11 @@ too. Wrong answers get a hint that says *what* is wrong, never the solution.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import functools
 import html
 import numbers
-import signal
+import re
 import threading
 import time
 from fractions import Fraction
@@ -20,7 +21,7 @@ from fractions import Fraction
 import numpy as np
 import sympy as sp
 
-from ..i18n import N_, ngettext
+from ..i18n import N_, get_language, ngettext
 from ..i18n import gettext as _
 from ._parse import NotAnAnswer, bound_sympy, parse_answer
 
@@ -85,48 +86,110 @@ class AnswerError(Exception):
     """The answer cannot be read; the text is shown to the student as is."""
 
 
-class _OutOfTime(Exception):
-    pass
+class _OutOfTime(BaseException):
+    """Raised in the checking thread when its time is up (a BaseException, so SymPy's own
+    ``except Exception`` clauses do not swallow it)."""
 
 
 _clock = threading.local()
+# CPython's PyThreadState_SetAsyncExc: raise an exception in another thread at its next
+# bytecode; the second prototype passes NULL, which clears a pending one.
+_raise_in = ctypes.PYFUNCTYPE(ctypes.c_int, ctypes.c_ulong, ctypes.py_object)(
+    ("PyThreadState_SetAsyncExc", ctypes.pythonapi))
+_clear_in = ctypes.PYFUNCTYPE(ctypes.c_int, ctypes.c_ulong, ctypes.c_void_p)(
+    ("PyThreadState_SetAsyncExc", ctypes.pythonapi))
+
+
+class _Watch:
+    """The clock of one check: a deadline that stops while the checker computes its own
+    task data (:func:`task_data`)."""
+
+    def __init__(self, seconds: float):
+        self.thread_id = threading.get_ident()
+        self.deadline = time.monotonic() + seconds
+        self.paused_at = None
+        self.done = False
+        self.fired = False
+        self.lock = threading.Lock()
+        self.wake = threading.Event()
+
+    def run(self):
+        """The watchdog: when the deadline passes, raise _OutOfTime in the checking thread
+        (again every 0.1 s, in case some code caught it), until the check has ended."""
+        while True:
+            with self.lock:
+                if self.done:
+                    return
+                now = time.monotonic()
+                left = None if self.paused_at is not None else self.deadline - now
+                if left is not None and left <= 0:
+                    self.fired = True
+                    _raise_in(self.thread_id, _OutOfTime)
+                    left = 0.1
+            self.wake.wait(0.05 if left is None else min(left, 0.1))
+            self.wake.clear()
+
+    def pause(self):
+        with self.lock:
+            if self.paused_at is None:
+                self.paused_at = time.monotonic()
+
+    def resume(self):
+        with self.lock:
+            if self.paused_at is not None:
+                self.deadline += time.monotonic() - self.paused_at
+                self.paused_at = None
+        self.wake.set()
+
+    def stop(self):
+        with self.lock:
+            self.done = True
+            if self.fired:  # a pending exception not yet raised must not escape the check
+                _clear_in(self.thread_id, None)
+        self.wake.set()
 
 
 @contextlib.contextmanager
 def _time_limit(seconds: float):
-    """Raise _OutOfTime in the main thread after ``seconds`` spent on the answer (POSIX
-    timer; elsewhere the parser's size bounds alone keep a check short). Time spent in
-    :func:`task_data` blocks (the checker's own derivations, cached) is not counted."""
-    usable = (hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
-              and signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0))
-    if not usable:
+    """Raise _OutOfTime in this thread after ``seconds`` spent on the answer. A watchdog
+    thread keeps the time, so it works in any thread and beside any other timer (no
+    signals). Time spent in :func:`task_data` blocks (the checker's own derivations,
+    cached) is not counted."""
+    if getattr(_clock, "watch", None) is not None:  # a check inside a check: one clock
         yield
         return
-
-    def expire(signum, frame):
-        raise _OutOfTime()
-
-    old = signal.signal(signal.SIGALRM, expire)
-    _clock.active = True
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    watch = _Watch(seconds)
+    dog = threading.Thread(target=watch.run, name="lecture-splines check watchdog", daemon=True)
+    _clock.watch = watch
+    dog.start()
+    out_of_time = False
     try:
         yield
+    except _OutOfTime:
+        out_of_time = True
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        _clock.active = False
-        signal.signal(signal.SIGALRM, old)
+        while True:  # the watchdog's exception may arrive while it is being stopped
+            try:
+                watch.stop()
+                break
+            except _OutOfTime:
+                out_of_time = True
+        _clock.watch = None
+    if out_of_time or watch.fired:
+        raise _OutOfTime()
 
 
 @contextlib.contextmanager
 def _paused():
-    if not getattr(_clock, "active", False):
+    watch = getattr(_clock, "watch", None)
+    if watch is None:
         yield
         return
-    left = signal.setitimer(signal.ITIMER_REAL, 0)[0]
+    watch.pause()
     try:
         yield
     finally:
-        signal.setitimer(signal.ITIMER_REAL, max(left, 1e-3))
+        watch.resume()
 
 
 class TaskDataError(ValueError):
@@ -393,35 +456,66 @@ def same(a: sp.Expr, b: sp.Expr) -> bool:
 
 # --- reading numbers -----------------------------------------------------------
 
-def _number(value, what: str) -> float:
+def _written(value) -> str:
+    """What the student wrote, short enough to quote in a message."""
+    text = value if isinstance(value, str) else str(value)
+    return repr(text if len(text) <= 60 else text[:60] + "...")
+
+
+def _huge(value, what, written) -> AnswerError:
+    digits = int(sp.floor(sp.log(abs(value), 10))) + 1
+    if written is None:
+        return AnswerError(_("{what} is a number with {digits} digits, far too large for this "
+                             "task").format(what=what, digits=digits))
+    return AnswerError(_("{what}: {value} is a number with {digits} digits, far too large "
+                         "for this task").format(what=what, value=written, digits=digits))
+
+
+def _number(value, what: str, written: str | None = None) -> float:
+    """``value`` as a float; ``written`` is the student's text, quoted in messages."""
+    if written is None and isinstance(value, str):
+        written = _written(value)
     if isinstance(value, str):
         try:
             value = parse_answer(value, {})
         except NotAnAnswer as exc:
             raise AnswerError(_("{what}: {value} is not a number ({error})").format(
-                what=what, value=repr(value[:60]), error=exc)) from None
+                what=what, value=written, error=exc)) from None
         if isinstance(value, list):
             raise AnswerError(_("{what}: a list where a number is needed").format(what=what))
     if isinstance(value, (bool, np.bool_)):
         raise AnswerError(_("{what}: {value} is a truth value, not a number").format(
             what=what, value=value))
+    if isinstance(value, (numbers.Integral, np.integer)) and not isinstance(value, bool):
+        value = sp.Integer(int(value)) if abs(int(value)) > 2 ** 1000 else value
     if isinstance(value, sp.Basic):
         bound_sympy(value)
         if value.free_symbols:
             raise AnswerError(_("{what} must be a number; it contains {names}").format(
                 what=what, names=", ".join(sorted(map(str, value.free_symbols)))))
+        written = written or _written(value)
         try:
-            value = complex(sp.N(value))
+            value_c = complex(sp.N(value))
         except (TypeError, ValueError, OverflowError):
-            raise AnswerError(_("{what} is not a finite number").format(what=what)) from None
-        if abs(value.imag) > 1e-12:
-            raise AnswerError(_("{what} must be real").format(what=what))
-        return value.real
+            raise AnswerError(_("{what}: {value} is not a finite number").format(
+                what=what, value=written)) from None
+        if not (np.isfinite(value_c.real) and np.isfinite(value_c.imag)):
+            if value.is_finite and value.is_real:  # 2**1728, 10**309: exact, only huge
+                raise _huge(value, what, None if written.startswith("'") and len(written) > 40
+                            and written[1:40].isdigit() else written)
+            raise AnswerError(_("{what}: {value} is not a finite number").format(
+                what=what, value=written))
+        if abs(value_c.imag) > 1e-12 * max(1.0, abs(value_c.real)):
+            raise AnswerError(_("{what}: {value} is not a real number (its value is {complex}: "
+                                "a logarithm or a square root of a negative number?)").format(
+                what=what, value=written, complex=f"{value_c:.4g}".strip("()")))
+        return value_c.real
     if isinstance(value, (numbers.Real, Fraction, np.number)):
         try:
             return float(value)
         except OverflowError:
-            raise AnswerError(_("{what} is too large").format(what=what)) from None
+            raise AnswerError(_("{what}: {value} is far too large for this task").format(
+                what=what, value=written)) from None
     raise AnswerError(_("{what} must be a number, got a {type}").format(
         what=what, type=type(value).__name__))
 
@@ -450,12 +544,22 @@ def to_array(answer, shape: tuple[int, ...] | None = None,
     lists, arrays, SymPy matrices) as a float array, optionally of exactly ``shape``.
     Strings are read by the whitelisted grammar of :mod:`._parse`, never evaluated."""
     what = _(what)  # the caller's N_() or already translated text
+    text = None
     if isinstance(answer, str):
+        text = answer
         try:
-            answer = parse_answer(answer, {})
+            answer = parse_answer(text, {})
         except NotAnAnswer as exc:
             raise AnswerError(_("{what} could not be read as numbers: {error}").format(
                 what=what, error=exc)) from None
+        if shape is not None and get_language() == "pl" and np.shape(
+                np.array(answer, dtype=object)) != tuple(shape):
+            try:  # "[1,2]" in Polish: two numbers, not 1,2
+                other = parse_answer(text, {}, decimal_comma=False)
+            except NotAnAnswer:
+                other = None
+            if other is not None and np.shape(np.array(other, dtype=object)) == tuple(shape):
+                answer = other
     if _size(answer) > MAX_ENTRIES:
         raise AnswerError(_("not an answer: {what} has more than {n} numbers").format(
             what=what, n=MAX_ENTRIES))
@@ -469,12 +573,17 @@ def to_array(answer, shape: tuple[int, ...] | None = None,
         raise AnswerError(_("{what} has rows of different lengths").format(what=what)) from None
     if raw.dtype == object and any(isinstance(v, (list, tuple)) for v in raw.ravel()):
         raise AnswerError(_("{what} has rows of different lengths").format(what=what))
-    values = np.array([_number(v, what) for v in raw.ravel()], dtype=float).reshape(raw.shape)
+    written = _written(text) if text is not None and raw.ndim == 0 else None
+    values = np.array([_number(v, what, written) for v in raw.ravel()],
+                      dtype=float).reshape(raw.shape)
     if shape is not None and values.shape != tuple(shape):
-        raise AnswerError(
-            _("{what} should have shape {shape} ({described}), got shape {got}").format(
-                what=what, shape=tuple(shape), described=_describe_shape(shape), got=values.shape)
-        )
+        message = _("{what} should have shape {shape} ({described}), got shape {got}").format(
+            what=what, shape=tuple(shape), described=_describe_shape(shape), got=values.shape)
+        if text is not None and get_language() != "pl" and re.search(r"\d,\d", text):
+            dotted = re.sub(r"(?<=\d),(?=\d)", ".", text.strip())
+            message += _(" — did you mean {dotted}? A decimal point is written as a dot, and "
+                         "list entries are separated by a comma and a space").format(dotted=dotted)
+        raise AnswerError(message)
     if not np.all(np.isfinite(values)):
         raise AnswerError(_("{what} contains NaN or infinite values").format(what=what))
     return values
@@ -494,6 +603,42 @@ def _describe_shape(shape) -> str:
 
 def close(a, b, rtol: float = 1e-6, atol: float = 1e-9) -> bool:
     return bool(np.allclose(a, b, rtol=rtol, atol=atol))
+
+
+#: Significant digits a numeric answer needs unless the task states otherwise.
+DIGITS = 4
+
+
+def significant(a, b, digits: int = DIGITS) -> bool:
+    """Is ``a`` the exact ``b`` rounded to ``digits`` significant digits (or better)?
+
+    Each entry may be off by half a unit of its ``digits``-th significant digit; an
+    entry that is 0 (or tiny beside the others) is measured against a thousandth of the
+    largest entry."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    if a.shape != b.shape:
+        return False
+    if b.size == 0:
+        return True
+    largest = float(np.max(np.abs(b)))
+    scale = np.maximum(np.abs(b), 1e-3 * largest)
+    return bool(np.all(np.abs(a - b) <= 5 * 10.0 ** -digits * scale * (1 + 1e-9) + 1e-12))
+
+
+def like(a, b) -> bool:
+    """Do ``a`` and ``b`` agree to 3 significant digits? (recognising a typical mistake
+    in an answer rounded by hand)"""
+    return significant(a, b, 3)
+
+
+def precision(a, b, digits: int = DIGITS):
+    """``(False, message)`` when ``a`` is ``b`` to fewer than ``digits`` (but at least 2)
+    significant digits, else None."""
+    if digits > 2 and significant(a, b, 2):
+        return False, _("close: give at least {n} significant digits (or the exact "
+                        "fraction).").format(n=digits)
+    return None
 
 
 def join_names(names: list[str]) -> str:

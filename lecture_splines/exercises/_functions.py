@@ -11,7 +11,6 @@ passes no graded check; :func:`call_each` says so in the notebook already.
 from __future__ import annotations
 
 import contextlib
-import signal
 import threading
 import types
 
@@ -107,7 +106,7 @@ def call_each(fn, inputs: list[list], seconds: float = 2.0) -> list[tuple[str, o
     used = _uses(fn)
     if used:
         raise AnswerError(_("your function uses {names}, from a package that solves the task "
-                            "for you; write the algorithm yourself with numpy and math (when "
+                            "for you; write the algorithm yourself, with np and math only (when "
                             "the assignment is graded, those packages are not there)").format(
             names=", ".join(used)))
     out = []
@@ -134,32 +133,42 @@ class _Late(Exception):
     pass
 
 
+@contextlib.contextmanager
 def _unclocked():
-    """The checker's clock paused, unless it is already (or there is none)."""
-    if hasattr(signal, "getitimer") and signal.getitimer(signal.ITIMER_REAL) != (0.0, 0.0):
-        return _core._paused()
-    return contextlib.nullcontext()
+    """The checker's clock (:func:`._core._time_limit`'s watchdog) paused, unless it is
+    already paused or there is none: the student's calls are bounded one by one instead."""
+    watch = getattr(_core._clock, "watch", None)
+    if watch is None or watch.paused_at is not None:
+        yield
+        return
+    watch.pause()
+    try:
+        yield
+    finally:
+        watch.resume()
 
 
 @contextlib.contextmanager
 def _per_call(seconds: float):
-    """A bound on one call of the student's function in their own kernel (POSIX timer,
-    main thread; elsewhere unbounded: it is the student's own kernel)."""
-    if not (hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
-            and signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)):
-        yield
-        return
-
-    def late(signum, frame):
-        raise _Late()
-
-    old = signal.signal(signal.SIGALRM, late)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    """A bound on one call of the student's function in their own kernel: a watchdog of
+    its own (:class:`._core._Watch`), in any thread."""
+    watch = _core._Watch(seconds)
+    dog = threading.Thread(target=watch.run, name="lecture-splines call watchdog", daemon=True)
+    dog.start()
+    late = False
     try:
         yield
+    except _core._OutOfTime:
+        late = True
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+        while True:  # its exception may arrive while it is being stopped
+            try:
+                watch.stop()
+                break
+            except _core._OutOfTime:
+                late = True
+    if late or watch.fired:
+        raise _Late()
 
 
 def _numeric(a) -> bool:

@@ -16,7 +16,8 @@ import sympy as sp
 from ..symbolic import natural as nat
 from ..i18n import N_, ngettext
 from ..i18n import gettext as _
-from ._core import AnswerError, checker, close, join_names, same, task_data, to_array, to_expr
+from ._core import (DIGITS, AnswerError, checker, join_names, like, precision, same,
+                    significant, task_data, to_array, to_expr)
 
 __all__ = [
     "NATURAL_X",
@@ -43,11 +44,24 @@ PART_NAMES = (N_("the coefficient of c_{i-1}"), N_("the coefficient of c_i"),
 
 # --- task 1 --------------------------------------------------------------------
 
+@lru_cache(maxsize=None)
+def _condition_count(n: int) -> dict:
+    """The derivation's counts for n pieces. Every count is linear in n (per piece, per
+    interior node, or fixed), so for large n they are extrapolated from the derivation's
+    own counts for 3 and 4 pieces instead of building thousands of SymPy conditions."""
+    if n < 1:
+        raise ValueError(f"n must be a whole number >= 1, got {n!r}")
+    if n <= 12:
+        return nat.condition_count(n)
+    three, four = nat.condition_count(3), nat.condition_count(4)
+    return {key: three[key] + (four[key] - three[key]) * (n - 3) for key in three}
+
+
 @checker(N_("natural spline, task 1: unknowns and conditions"))
 def natural_condition_count(answer, n=5):
     """Check (number of unknowns, number of conditions from properties 1-3) for n pieces."""
     with task_data("n"):
-        count = nat.condition_count(n)
+        count = _condition_count(int(n))
     values = to_array(answer, (2,), _("your (unknowns, conditions)"))
     if not np.all(values == np.round(values)):
         return False, _("both counts are whole numbers.")
@@ -73,7 +87,7 @@ def natural_condition_count(answer, n=5):
         return False, "; ".join(msgs) + "."
     return True, (_("{unknowns} unknowns and {conditions} conditions: {missing} are "
                     "missing, and the natural conditions S''(a) = S''(b) = 0 supply them "
-                    "(symbolic.natural.condition_count).").format(
+                    "(property 4).").format(
         unknowns=want_u, conditions=want_c, missing=count["natural"]))
 
 
@@ -132,18 +146,64 @@ def _swap_h(expr):
     return expr.xreplace({nat.h_im1: nat.h_i, nat.h_i: nat.h_im1})
 
 
+def _numeric_row(parts, correct, h) -> tuple[bool, str]:
+    """Row i with the task's numbers: four numbers, any nonzero multiple."""
+    symbols = set().union(*(sp.sympify(p).free_symbols for p in parts))
+    if symbols:
+        raise AnswerError(_("put your numbers in: with h_{{i-1}} = {h0:g} and h_i = {h1:g} and "
+                            "your y's the row has number entries (your row contains "
+                            "{names})").format(h0=h[0], h1=h[1], names=", ".join(
+                                sorted(s.name for s in symbols))))
+    vals = np.array([float(p) for p in parts])
+    want = np.array([float(q) for q in correct])
+    if np.all(vals[:3] == 0):
+        return False, _("your row has no unknowns in it: it needs c_{i-1}, c_i and c_{i+1}.")
+    if vals[1] == 0:
+        return False, _("the coefficient of c_i is 2 (h_{i-1} + h_i), never 0.")
+    scaled = vals * (want[1] / vals[1])
+    if significant(scaled, want, DIGITS):
+        return True, _("row i agrees with the derivation from the C1 condition at x_i.")
+    if (near := precision(scaled, want, DIGITS)) is not None:
+        return near
+    swapped = np.array([want[2], want[1], want[0], want[3]])
+    if h[0] != h[1] and like(scaled[:3], swapped[:3]):
+        return False, _("you swapped h_{i-1} and h_i on the left side: c_{i-1} belongs to the "
+                        "interval [x_{i-1}, x_i], whose length is h_{i-1}.")
+    if like(scaled[:3], want[:3]) and like(scaled[3], -want[3]):
+        return False, _("the left side is right but the right-hand side has the wrong sign: "
+                        "check the order in S'_{i-1}(x_i) = S'_i(x_i) when you move the y's over.")
+    if like(scaled[:3], want[:3]):
+        return False, _("the left side is right, but the right-hand side is off: recheck b_i "
+                        "from S_i(x_{i+1}) = y_{i+1} and b_{i-1} from S_{i-1}(x_i) = y_i.")
+    return False, _("the coefficients of your row do not fit the derived row: start from "
+                    "S'_{i-1}(x_i) = S'_i(x_i) and write b and d of both pieces with c's "
+                    "(d_i from S_i''(x_{i+1}) = 2 c_{i+1}, b_i from S_i(x_{i+1}) = y_{i+1}).")
+
+
 @checker(N_("natural spline, task 2: row i of the tridiagonal system"))
-def natural_tridiagonal_row(answer):
+def natural_tridiagonal_row(answer, xi=None, yi=None):
     """Check row i of the system for c_{i-1}, c_i, c_{i+1}: a list [lower, diag, upper,
     rhs] or an equation in h_im1, h_i, y_im1, y_i, y_ip1, c_im1, c_i, c_ip1. Any nonzero
-    multiple of the row is accepted."""
-    with task_data("the derivation"):
+    multiple of the row is accepted. With the three nodes ``xi`` = (x_{i-1}, x_i,
+    x_{i+1}) and values ``yi`` the row is asked for in numbers (4 significant digits)."""
+    with task_data("the derivation, xi, yi"):
         correct = _correct_row()
+        if xi is not None:
+            if yi is None or len(xi) != 3 or len(yi) != 3:
+                raise ValueError("xi and yi must be three nodes and three values")
+            h = (sp.nsimplify(xi[1]) - sp.nsimplify(xi[0]), sp.nsimplify(xi[2]) - sp.nsimplify(xi[1]))
+            if not (h[0] > 0 and h[1] > 0):
+                raise ValueError(f"xi must increase, got {xi!r}")
+            subs = {nat.h_im1: h[0], nat.h_i: h[1], nat.y_im1: sp.nsimplify(yi[0]),
+                    nat.y_i: sp.nsimplify(yi[1]), nat.y_ip1: sp.nsimplify(yi[2])}
+            correct = [sp.sympify(e).subs(subs) for e in correct]
     parts = _row_parts(answer)
+    if xi is not None:
+        return _numeric_row(parts, correct, (float(h[0]), float(h[1])))
     if all(p == 0 for p in parts[:3]):
         return False, _("your row has no unknowns in it: it needs c_{i-1}, c_i and c_{i+1}.")
     # The common factor, read off the first coefficient the student got nonzero.
-    ratios = [sp.simplify(p / q) for p, q in zip(parts, correct)]
+    ratios = [sp.cancel(p / q) for p, q in zip(parts, correct)]
     k = next((r for r in ratios if r != 0), None)
     if k is not None and all(same(p, k * q) for p, q in zip(parts, correct)):
         if k.has(nat.y_im1, nat.y_i, nat.y_ip1):
@@ -154,11 +214,11 @@ def natural_tridiagonal_row(answer):
                             "some steps h_{i-1}, h_i > 0, and a row multiplied by zero says "
                             "nothing: scale only by a nonzero number or a product of h's.")
         if k == 1:
-            return True, _("row i agrees with the derivation (symbolic.natural.tridiagonal_row).")
-        return True, _("row i agrees with the derivation (symbolic.natural.tridiagonal_row), "
+            return True, _("row i agrees with the derivation from the C1 condition at x_i.")
+        return True, _("row i agrees with the derivation from the C1 condition at x_i, "
                        "up to a nonzero factor.")
     lhs_swapped = [_swap_h(q) for q in correct[:3]]
-    k_diag = sp.simplify(parts[1] / correct[1])  # the diagonal is symmetric in the h's
+    k_diag = sp.cancel(parts[1] / correct[1])  # the diagonal is symmetric in the h's
     if k_diag != 0 and all(same(p, k_diag * q) for p, q in zip(parts[:3], lhs_swapped)):
         return False, _("you swapped h_{i-1} and h_i on the left side: c_{i-1} belongs to the "
                         "interval [x_{i-1}, x_i], whose length is h_{i-1}.")
@@ -240,19 +300,21 @@ def natural_c_values(answer, x=NATURAL_X, y=NATURAL_Y):
         raise AnswerError(_("give c_0..c_{n} ({all} numbers) or the inner c_1..c_{inner} "
                             "({inner} numbers); got {got}").format(n=n, all=n + 1, inner=n - 1,
                                                                    got=values.size))
-    if close(values, correct):
-        return True, _("the c_i agree with solve_natural_spline (all 4n conditions solved "
-                       "exactly).")
+    if significant(values, correct, DIGITS):
+        return True, _("these are the c_i of the natural spline (all 4n conditions "
+                       "solved exactly).")
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
     if abs(values[0]) > 1e-12 or abs(values[-1]) > 1e-12:
         return False, _("a natural spline has S''(a) = S''(b) = 0, so c_0 and c_n must be 0 "
                         "(solve the small system for the inner c's only).")
-    if close(values, 2 * correct):
+    if like(values, 2 * correct):
         return False, _("these are the second derivatives S''(x_i); with S_i(x) = a_i + b_i "
                         "(x - x_i) + c_i (x - x_i)^2 + ... the c_i are half of them.")
-    if close(values, -correct):
+    if like(values, -correct):
         return False, _("the signs are flipped: check the sign of the right-hand side of your "
                         "rows.")
-    if close(values, swapped):
+    if like(values, swapped):
         return False, _("you swapped h_{{i-1}} and h_i in the rows: here the steps differ "
                         "(h = {steps}), so it matters which interval each c belongs to.").format(
             steps=_steps(xs))
@@ -279,9 +341,11 @@ def natural_coefficients(answer, x=NATURAL_X, y=NATURAL_Y):
     if values.shape != (n, 4):
         raise AnswerError(_("the table should have {n} rows (pieces) of 4 numbers "
                             "(a_i, b_i, c_i, d_i); got shape {got}").format(n=n, got=values.shape))
-    if close(values, correct):
-        return True, _("the table agrees with solve_natural_spline.")
-    if close(values[:, ::-1], correct):
+    if significant(values, correct, DIGITS):
+        return True, _("this is the coefficient table of the natural spline.")
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
+    if like(values[:, ::-1], correct):
         return False, _("right numbers, reversed columns (that is scipy's order, highest power "
                         "first); the table is a_i, b_i, c_i, d_i in ascending powers of "
                         "(x - x_i).")
@@ -292,7 +356,7 @@ def natural_coefficients(answer, x=NATURAL_X, y=NATURAL_Y):
         "c": _("the c_i are those of task 3"),
         "d": _("d_i from S_i''(x_{i+1}) = 2 c_{i+1}"),
     }
-    bad = [k for k in range(4) if not close(values[:, k], correct[:, k])]
+    bad = [k for k in range(4) if not significant(values[:, k], correct[:, k], DIGITS)]
     return False, ngettext("column {names} is off: {hints} (with h_i = x_{{i+1}} - x_i).",
                            "columns {names} are off: {hints} (with h_i = x_{{i+1}} - x_i).",
                            len(bad)).format(names=join_names([cols[k] for k in bad]),
@@ -312,12 +376,14 @@ def natural_extrapolation(answer, x=NATURAL_X, y=NATURAL_Y, at=5):
             raise ValueError(f"at must lie beyond the last node {xs[-1]:g}, got {at!r}")
         tangent = last.subs(nat.x, b) + sp.diff(last, nat.x).subs(nat.x, b) * (at_ - b)
     value = float(to_array(answer, (), _("your S value")))
-    if close(value, float(tangent)):
-        return True, _("S beyond b is the tangent at b (symbolic.natural.tangent_continuation).")
-    if close(value, float(last.subs(nat.x, at_))):
+    if significant(value, float(tangent), DIGITS):
+        return True, _("beyond b the natural spline is the tangent line at b (property 4).")
+    if (near := precision(value, float(tangent), DIGITS)) is not None:
+        return near
+    if like(value, float(last.subs(nat.x, at_))):
         return False, _("that continues the last cubic; property 4 says that beyond b the "
                         "spline is the tangent line at x = b.")
-    if close(value, float(last.subs(nat.x, b))):
+    if like(value, float(last.subs(nat.x, b))):
         return False, _("that is S(b): beyond b the spline is not constant but follows the "
                         "tangent at b, with slope S'(b).")
     return False, _("beyond b the spline is the tangent line at b: S(b) + S'(b) (x - b); "

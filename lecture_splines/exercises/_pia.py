@@ -15,7 +15,7 @@ from .. import bspline as bs
 from .. import pia
 from ..i18n import N_
 from ..i18n import gettext as _
-from ._core import checker, close, task_data, to_array
+from ._core import DIGITS, checker, like, precision, significant, task_data, to_array
 
 __all__ = ["PIA_POINTS", "pia_iterations", "pia_optimal_weight", "pia_rate", "pia_step"]
 
@@ -53,17 +53,19 @@ def pia_step(answer, points=PIA_POINTS, degree=3):
     # TRANSLATORS: the subject of _core's messages about an unreadable answer,
     # e.g. "{what} should have shape ..."
     values = to_array(answer, Q.shape, _("your P^1"))
-    if close(values, correct):
-        return True, _("P^1 agrees with pia_fit(points, max_iter=1).history[1].")
-    if close(values, Q):
+    if significant(values, correct, DIGITS):
+        return True, _("this is P^1, the control points after one PIA step.")
+    if (near := precision(values, correct, DIGITS)) is not None:
+        return near
+    if like(values, Q):
         return False, _("that is P^0 = Q; one step moves every control point by its residual.")
-    if close(values, Q - (Q - N @ Q)):
+    if like(values, Q - (Q - N @ Q)):
         return False, _("wrong direction: the step adds the residual Q_i - C(u_i), moving each "
                         "control point towards its data point.")
-    if close(values, N @ Q):
+    if like(values, N @ Q):
         return False, _("that is the curve at the parameters, C^0(u_i) = N P^0; the new control "
                         "points are P^0 plus the residuals Q - N P^0.")
-    if close(values, Q + (Q - N.T @ Q)):
+    if like(values, Q + (Q - N.T @ Q)):
         return False, _("you used N transposed: row i of N gives the curve point C(u_i).")
     return False, _("not P^1: compute the curve points C^0(u_i) = N P^0, the residuals "
                     "Q - C^0(u_i), and add them to P^0.")
@@ -79,8 +81,10 @@ def pia_rate(answer, points=PIA_POINTS, degree=3):
     # e.g. "{what} should have shape ..."
     value = _number(answer, _("your rate"))
     if _near(value, s.rho):
-        return True, _("rho(I - N) agrees with pia_spectrum(points).rho; the residual shrinks "
+        return True, _("this is rho(I - N); the residual shrinks "
                        "by this factor per step.")
+    if (near := precision(value, s.rho, 3)) is not None:
+        return near
     if _near(value, s.lambda_max) or _near(value, max(abs(s.eigenvalues))):
         return False, _("that is the spectral radius of N itself; the error of PIA is multiplied "
                         "by I - N each step, so take the eigenvalues of I - N.")
@@ -93,7 +97,7 @@ def pia_rate(answer, points=PIA_POINTS, degree=3):
     if value >= 1 or value < 0:
         return False, _("a spectral radius is >= 0, and PIA converges, so rho(I - N) < 1: take "
                         "the largest |1 - lambda| over the eigenvalues lambda of N.")
-    return False, _("not rho(I - N): compute the eigenvalues lambda of N (numpy.linalg.eigvals) "
+    return False, _("not rho(I - N): compute the eigenvalues lambda of N "
                     "and take the largest |1 - lambda|.")
 
 
@@ -126,7 +130,7 @@ def pia_iterations(answer, points=PIA_POINTS, degree=3, factor=1e-6):
     value = int(value)
     if value == k:
         return True, _("rho^k <= {factor:g} needs k = log({factor:g}) / log(rho) steps, rounded "
-                       "up (pia_fit shows how close the prediction is).").format(factor=factor)
+                       "up (the PIA demo shows how close the prediction is).").format(factor=factor)
     if value < 0:
         return False, _("a negative count: log(rho) < 0, so dividing by it flips the "
                         "inequality rho^k <= factor.")
@@ -156,8 +160,10 @@ def pia_optimal_weight(answer, points=PIA_POINTS, degree=3):
     # e.g. "{what} should have shape ..."
     value = _number(answer, _("your omega"))
     if _near(value, s.omega_opt):
-        return True, _("omega* agrees with pia_spectrum(points).omega_opt; the rate drops "
+        return True, _("this is the optimal weight omega*; the rate drops "
                        "from {rho:.4f} to {rho_opt:.4f}.").format(rho=s.rho, rho_opt=s.rho_opt)
+    if (near := precision(value, s.omega_opt, 3)) is not None:
+        return near
     if not 0 < value < 2:
         return False, _("with omega outside (0, 2) PIA diverges: |1 - omega lambda_max| >= 1 "
                         "since lambda_max = 1.")
