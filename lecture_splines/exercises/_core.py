@@ -181,8 +181,10 @@ def _time_limit(seconds: float):
 
 @contextlib.contextmanager
 def _paused():
+    """The check's clock stopped for the block (nothing to do without a clock, or when it
+    is stopped already: an inner block does not restart it early)."""
     watch = getattr(_clock, "watch", None)
-    if watch is None:
+    if watch is None or watch.paused_at is not None:
         yield
         return
     watch.pause()

@@ -133,19 +133,8 @@ class _Late(Exception):
     pass
 
 
-@contextlib.contextmanager
-def _unclocked():
-    """The checker's clock (:func:`._core._time_limit`'s watchdog) paused, unless it is
-    already paused or there is none: the student's calls are bounded one by one instead."""
-    watch = getattr(_core._clock, "watch", None)
-    if watch is None or watch.paused_at is not None:
-        yield
-        return
-    watch.pause()
-    try:
-        yield
-    finally:
-        watch.resume()
+#: The checker's clock paused while the student's calls are bounded one by one.
+_unclocked = _core._paused
 
 
 @contextlib.contextmanager
