@@ -23,12 +23,12 @@ import html
 import json
 import re
 import shutil
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import nbformat
 from nbconvert.preprocessors import Preprocessor
-from traitlets import Bool, Dict, Float, Int, Unicode
+from traitlets import Bool, Float, Int, Unicode
 
 from ..i18n import N_
 from ..i18n import gettext as _
@@ -98,7 +98,6 @@ class TaskResult:
     status: str            # correct / wrong / unanswered / unreadable / error
     points: float
     lecturer_note: str = ""  # the task's own fault (the lecturer must look), or ""
-    extra: dict = field(default_factory=dict)
 
 
 def _outcome_message(outcome: Outcome, timeout: int) -> str:
@@ -173,11 +172,10 @@ def check_answers(source: SourceNotebook, answers: dict, student_id: str,
 
 # --- outputs -------------------------------------------------------------------------
 
-_COLOURS = {"correct": "#1a7f37"}
-
-
 def _result_outputs(result: TaskResult) -> list:
-    colour = _COLOURS.get(result.status, "#b35900")
+    from ..exercises._core import _COLOURS  # the notebook's own colours for a verdict
+
+    colour = _COLOURS.get(result.status, _COLOURS["wrong"])
     mark = "✔" if result.ok else "✘"
     text = re.sub(r"^[✔✘…?] ", "", result.message)  # one mark per task: the one above
     points = _("{got} of {points} points").format(got=_num(result.points if result.ok else 0),
@@ -279,7 +277,6 @@ class TrustedExecute(Preprocessor):
     wall_s = Float(300.0, help="seconds per notebook, all in").tag(config=True)
     lane = Int(0, help="which sandbox user (one per parallel grader)").tag(config=True)
     sandboxed = Bool(True).tag(config=True)
-    limits_extra = Dict({}).tag(config=True)
 
     def preprocess(self, nb, resources):
         info = resources["nbgrader"]
@@ -292,7 +289,7 @@ class TrustedExecute(Preprocessor):
         job.mkdir(parents=True)
         prepared, keys = prepared_notebook(nb)
         nbformat.write(prepared, job / "prepared.ipynb")
-        limits = sandbox.Limits(timeout=self.timeout, wall_s=self.wall_s, **self.limits_extra)
+        limits = sandbox.Limits(timeout=self.timeout, wall_s=self.wall_s)
         run = sandbox.run(job, f"autograded/{student}/{assignment}", limits, self.lane,
                           self.sandboxed)
         answers, _seconds = read_answers(job / "answers.json", keys + ["STUDENT_ID"])
