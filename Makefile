@@ -16,7 +16,7 @@ export UV_COMPILE_BYTECODE := 1
 
 NBVAL_FLAGS := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: lab lab-pl test test-fast notebooks catalog handouts bench exercises assignments grade venv clean
+.PHONY: lab lab-pl lab-lecturer test test-fast notebooks catalog handouts bench exercises assignments grade venv clean
 
 venv: $(STAMP)
 
@@ -45,9 +45,23 @@ LAB_WORKSPACES := $(LAB_STATE)/workspaces
 LAB_SETTINGS   := $(LAB_STATE)/user-settings
 LAB_CMD := $(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 --port=$(PORT) \
 	  $$( [ "$$(id -u)" = 0 ] && echo --allow-root )
+# The students' lab has no nbgrader instructor tools (menu, Create Assignment, Formgrader,
+# Validate): a config folder of this clone's own, STUDENT_CONFIG, disables them.
+# `make lab-lecturer` is the same lab with every nbgrader tool.
+STUDENT_CONFIG := $(LAB_STATE)/config-student
 lab: $(STAMP)
-	$(BIN)/python -m lecture_splines.teaching.lab $(LAB_SETTINGS) $(LAB_WORKSPACES)
+	$(BIN)/python -m lecture_splines.teaching.lab $(LAB_SETTINGS) $(LAB_WORKSPACES) --student $(STUDENT_CONFIG)
 	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(LAB_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(LAB_WORKSPACES) \
+	  JUPYTER_CONFIG_DIR=$(CURDIR)/$(STUDENT_CONFIG) \
+	  $(LAB_CMD) --LabApp.default_url=/lab/tree/00_index.ipynb
+
+LECTURER_WORKSPACES := $(LAB_STATE)/workspaces-lecturer
+LECTURER_CONFIG := $(LAB_STATE)/config-lecturer
+lab-lecturer: $(STAMP)
+	$(BIN)/python -m lecture_splines.teaching.lab $(LAB_SETTINGS) $(LECTURER_WORKSPACES)
+	@mkdir -p $(LECTURER_CONFIG)
+	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(LAB_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(LECTURER_WORKSPACES) \
+	  JUPYTER_CONFIG_DIR=$(CURDIR)/$(LECTURER_CONFIG) \
 	  $(LAB_CMD) --LabApp.default_url=/lab/tree/00_index.ipynb
 
 # The Polish edition: JupyterLab's own interface in Polish (language pack
@@ -62,9 +76,9 @@ lab-pl: $(STAMP)
 	  else $(BIN)/python -m pip install 'jupyterlab-language-pack-pl-PL>=4.0'; fi
 	@mkdir -p $(PL_SETTINGS)/@jupyterlab/translation-extension
 	@echo '{"locale": "pl_PL"}' > $(PL_SETTINGS)/@jupyterlab/translation-extension/plugin.jupyterlab-settings
-	$(BIN)/python -m lecture_splines.teaching.lab $(PL_SETTINGS) $(PL_WORKSPACES)
+	$(BIN)/python -m lecture_splines.teaching.lab $(PL_SETTINGS) $(PL_WORKSPACES) --student $(STUDENT_CONFIG)
 	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(PL_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(PL_WORKSPACES) \
-	  LECTURE_SPLINES_LANG=pl $(LAB_CMD) --LabApp.default_url=/lab/tree/pl/00_index.ipynb
+	  JUPYTER_CONFIG_DIR=$(CURDIR)/$(STUDENT_CONFIG) LECTURE_SPLINES_LANG=pl $(LAB_CMD) --LabApp.default_url=/lab/tree/pl/00_index.ipynb
 
 # Unit, property, doctest and browser tests, then the notebooks' stored outputs (nbval).
 test: $(STAMP)

@@ -10,11 +10,12 @@ import re
 import shlex
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
-from lecture_splines.teaching.lab import SLIDESHOW_SETTINGS, main, start_clean
+from lecture_splines.teaching.lab import SLIDESHOW_SETTINGS, main, start_clean, student_config
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -52,7 +53,42 @@ def test_lab_opens_the_course_map_with_its_own_state(target, notebook):
         ignored = subprocess.run(["git", "-C", str(ROOT), "check-ignore", "-q", rel + "/x"])
         assert ignored.returncode == 0, f"{rel} is not ignored by git"
     # the clean start works on the very folders JupyterLab is given, before it starts
-    assert [(ROOT / p).resolve() for p in start[-2:]] == [settings.resolve(), workspaces.resolve()]
+    folders = start[start.index("lecture_splines.teaching.lab") + 1:][:2]
+    assert [(ROOT / p).resolve() for p in folders] == [settings.resolve(), workspaces.resolve()]
+
+
+def _config_dir(target: str) -> tuple[list[str], Path]:
+    start, lab = lab_lines(target)
+    folder = Path(env_of(lab)["JUPYTER_CONFIG_DIR"])
+    assert folder.is_absolute() and folder.is_relative_to(ROOT / ".venv"), folder
+    return start, folder
+
+
+@pytest.mark.parametrize("target", ["lab", "lab-pl"])
+def test_the_students_lab_has_no_instructor_tools(target, tmp_path):
+    start, folder = _config_dir(target)
+    # the very folder JupyterLab reads its config from is written, before it starts
+    assert (ROOT / start[start.index("--student") + 1]).resolve() == folder.resolve()
+    # what that writes: nbgrader's Lab extension (menu, Create Assignment, Formgrader,
+    # Validate) and its server extensions disabled
+    files = student_config(tmp_path / "cfg")
+    page = json.loads((tmp_path / "cfg" / "labconfig" / "page_config.json").read_text())
+    assert page == {"disabledExtensions": {"@jupyter/nbgrader": True}}
+    server = json.loads((tmp_path / "cfg" / "jupyter_server_config.json").read_text())
+    installed = json.loads(
+        (Path(sys.prefix) / "etc/jupyter/jupyter_server_config.d/nbgrader.json").read_text())
+    enabled = {k for k, v in installed["ServerApp"]["jpserver_extensions"].items() if v}
+    assert enabled and set(server["ServerApp"]["jpserver_extensions"]) == enabled
+    assert not any(server["ServerApp"]["jpserver_extensions"].values())
+    assert len(files) == 2 and main([str(tmp_path / "s"), str(tmp_path / "w"), "--student"]) == 2
+
+
+def test_the_lecturers_lab_keeps_the_nbgrader_tools():
+    start, folder = _config_dir("lab-lecturer")
+    assert "--student" not in start
+    assert folder != _config_dir("lab")[1]
+    assert env_of(lab_lines("lab-lecturer")[1])["JUPYTERLAB_WORKSPACES_DIR"] != \
+        env_of(lab_lines("lab")[1])["JUPYTERLAB_WORKSPACES_DIR"]
 
 
 def test_english_and_polish_labs_keep_apart():

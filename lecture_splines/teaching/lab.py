@@ -13,6 +13,13 @@ by git) and runs ``python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACE
 JupyterLab starts: the saved workspaces are removed (JupyterLab then opens only the
 course map given by ``--LabApp.default_url``) and the slideshow's ``active`` is set to
 false, keeping any other slideshow setting the lecturer chose.
+
+The students' lab (``make lab``, ``make lab-pl``) also has no instructor tools:
+``--student CONFIG_DIR`` writes a Jupyter config folder (used as ``JUPYTER_CONFIG_DIR``)
+that disables nbgrader's JupyterLab extension (the *Nbgrader* menu, Create Assignment,
+Formgrader, the Validate button: English words in the Polish lab, and tools a student
+has no use for) and nbgrader's server extensions. ``make lab-lecturer`` starts without
+it, with every nbgrader tool.
 """
 from __future__ import annotations
 
@@ -20,10 +27,41 @@ import json
 import sys
 from pathlib import Path
 
-__all__ = ["SLIDESHOW_SETTINGS", "start_clean"]
+__all__ = ["NBGRADER_LAB_EXTENSION", "NBGRADER_SERVER_EXTENSIONS", "SLIDESHOW_SETTINGS",
+           "start_clean", "student_config"]
 
 #: the slideshow plugin's user-settings file, relative to JUPYTERLAB_SETTINGS_DIR
 SLIDESHOW_SETTINGS = Path("jupyterlab-slideshow") / "plugin.jupyterlab-settings"
+
+
+#: nbgrader's JupyterLab extension (all its plugins: menu, create assignment, formgrader,
+#: validate, assignment and course lists)
+NBGRADER_LAB_EXTENSION = "@jupyter/nbgrader"
+#: nbgrader's server extensions (jupyter_server_config.d/nbgrader.json enables them)
+NBGRADER_SERVER_EXTENSIONS = (
+    "nbgrader.server_extensions.formgrader",
+    "nbgrader.server_extensions.assignment_list",
+    "nbgrader.server_extensions.course_list",
+    "nbgrader.server_extensions.validate_assignment",
+)
+
+
+def student_config(config_dir: Path) -> list[Path]:
+    """Write a Jupyter config folder without nbgrader's instructor tools; return its files.
+
+    ``labconfig/page_config.json`` disables the JupyterLab extension, and
+    ``jupyter_server_config.json`` the server extensions. The folder is this clone's
+    own (under ``.venv/``): it is rewritten at every start.
+    """
+    config_dir = Path(config_dir)
+    page = config_dir / "labconfig" / "page_config.json"
+    server = config_dir / "jupyter_server_config.json"
+    page.parent.mkdir(parents=True, exist_ok=True)
+    page.write_text(json.dumps({"disabledExtensions": {NBGRADER_LAB_EXTENSION: True}}, indent=2) + "\n",
+                    encoding="utf-8")
+    server.write_text(json.dumps({"ServerApp": {"jpserver_extensions": {
+        name: False for name in NBGRADER_SERVER_EXTENSIONS}}}, indent=2) + "\n", encoding="utf-8")
+    return [page, server]
 
 
 def start_clean(settings_dir: Path, workspaces_dir: Path) -> list[Path]:
@@ -49,11 +87,22 @@ def start_clean(settings_dir: Path, workspaces_dir: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = sys.argv[1:] if argv is None else argv
+    args = list(sys.argv[1:] if argv is None else argv)
+    student = None
+    if "--student" in args:
+        i = args.index("--student")
+        if i + 1 >= len(args):
+            print("--student needs a CONFIG_DIR", file=sys.stderr)
+            return 2
+        student = args[i + 1]
+        del args[i:i + 2]
     if len(args) != 2:
-        print("usage: python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACES_DIR", file=sys.stderr)
+        print("usage: python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACES_DIR "
+              "[--student CONFIG_DIR]", file=sys.stderr)
         return 2
     start_clean(Path(args[0]), Path(args[1]))
+    if student is not None:
+        student_config(Path(student))
     return 0
 
 

@@ -153,6 +153,10 @@ class LabServer:
         for name, path in dirs.items():
             path.mkdir(parents=True, exist_ok=True)
             env[name] = str(path)
+        # the students' lab, as `make lab` starts it: no nbgrader instructor tools
+        from lecture_splines.teaching.lab import student_config
+
+        student_config(dirs["JUPYTER_CONFIG_DIR"])
         for plugin, values in LAB_SETTINGS.items():
             f = dirs["JUPYTERLAB_SETTINGS_DIR"] / f"{plugin}.jupyterlab-settings"
             f.parent.mkdir(parents=True, exist_ok=True)

@@ -44,6 +44,12 @@ def _shown(page, server, name):
 def test_polish_notebook_runs_and_its_demo_speaks_polish(lab_server, page):
     assert (lab_server.notebook_dir / "pl" / NAME).exists()
     _, english = _shown(page, lab_server, NAME)
+    # the students' lab (as `make lab` / `make lab-pl` start it): no nbgrader instructor tools
+    menus = page.locator(".lm-MenuBar-itemLabel").all_inner_texts()
+    assert "File" in menus and not [m for m in menus if "grader" in m.lower()], menus
+    buttons = " ".join(page.locator(f"{lab.PANEL} .jp-Toolbar").all_inner_texts())
+    assert "Validate" not in buttons and "Assignment" not in buttons, buttons
+    assert lab_server.request("/formgrader")[0] == 404
     nb, polish = _shown(page, lab_server, f"pl/{NAME}")
     assert (english["language"], polish["language"]) == ("en", "pl")
     for what in ("title", "caption"):
