@@ -1,5 +1,6 @@
 # conda / mamba / Binder environment. Kept consistent with pyproject.toml by
-# tests/test_environment.py: every runtime and dev dependency is listed here too.
+# tests/test_environment.py: every dependency of every extra (lab, teach, dev) is listed
+# here too: a conda environment is the lecturer's and the tests' (see README, Conda).
 name: lecture-splines
 channels:
   - conda-forge
@@ -25,5 +26,6 @@ dependencies:
   - geomdl>=5.3
   - playwright>=1.40
   - babel>=2.12
+  - jupyter-book>=1,<2
   - pip:
       - -e .

@@ -23,7 +23,7 @@ def pyproject_packages() -> set[str]:
     reqs = list(data["project"]["dependencies"])
     for extra in data["project"].get("optional-dependencies", {}).values():
         reqs += extra
-    return {CONDA_NAMES.get(_name(r), _name(r)) for r in reqs}
+    return {CONDA_NAMES.get(_name(r), _name(r)) for r in reqs} - {"lecture-splines"}  # extras of extras
 
 
 def environment_packages() -> set[str]:
