@@ -81,6 +81,8 @@ def test_the_students_lab_has_no_instructor_tools(target, tmp_path):
     assert enabled and set(server["ServerApp"]["jpserver_extensions"]) == enabled
     assert not any(server["ServerApp"]["jpserver_extensions"].values())
     assert len(files) == 2 and main([str(tmp_path / "s"), str(tmp_path / "w"), "--student"]) == 2
+    assert main(["--student", str(tmp_path / "hub")]) == 0  # a JupyterHub image's set-up
+    assert (tmp_path / "hub" / "labconfig" / "page_config.json").is_file()
 
 
 def test_the_lecturers_lab_keeps_the_nbgrader_tools():

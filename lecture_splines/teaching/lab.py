@@ -96,9 +96,13 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         student = args[i + 1]
         del args[i:i + 2]
+    if not args and student is not None:  # a JupyterHub image: the students' config only
+        student_config(Path(student))
+        return 0
     if len(args) != 2:
         print("usage: python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACES_DIR "
-              "[--student CONFIG_DIR]", file=sys.stderr)
+              "[--student CONFIG_DIR]\n   or: python -m lecture_splines.teaching.lab --student CONFIG_DIR",
+              file=sys.stderr)
         return 2
     start_clean(Path(args[0]), Path(args[1]))
     if student is not None:
