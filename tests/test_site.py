@@ -1,7 +1,7 @@
 """Issue 25: what `make site` makes of a notebook (no build, no browser).
 
 The real build and the pages in a browser with every outside request blocked are in
-tests/browser/test_site.py.
+tests/browser/test_site_in_browser.py.
 """
 import re
 
