@@ -21,14 +21,15 @@ into numeric code by :mod:`.codegen`, and held against an independent reference 
 ``pia_fit(points)``                progressive-iterative approximation (Lin et al.)
 ``pia_spectrum(points)``           eigenvalues of N, rate rho(I - N), optimal omega
 ``check_lecture()``                every printed formula of the lecture, checked
-``set_language("pl")``             figures, reports and feedback in Polish
+``set_language("pl")``             figures, reports and feedback in Polish;
+                                   ``yes_no(ok)``: "tak"/"nie" in Polish prose
                                    (:mod:`.i18n`; ``LECTURE_SPLINES_LANG``)
 =================================  ==============================================
 """
 from . import codegen, symbolic
 from .bspline import BSplineCurve, interpolate_bspline
 from .catmull_rom import CatmullRom
-from .i18n import get_language, pgettext, set_language, tr
+from .i18n import get_language, pgettext, set_language, tr, yes_no
 from .cubic_spline import CubicSpline
 from .kochanek_bartels import KochanekBartels
 from .lecture_checks import check_lecture
@@ -53,4 +54,5 @@ __all__ = [
     "set_language",
     "symbolic",
     "tr",
+    "yes_no",
 ]

@@ -35,7 +35,7 @@ import os
 from pathlib import Path
 
 __all__ = ["DOMAIN", "LANGUAGES", "LOCALE_DIR", "NP_", "N_", "get_language", "gettext", "grouped",
-           "ngettext", "pgettext", "set_language", "tr"]
+           "ngettext", "pgettext", "set_language", "tr", "yes_no"]
 
 #: The languages the course is written in (the first is the source language).
 LANGUAGES = ("en", "pl")
@@ -126,6 +126,18 @@ def grouped(number: int) -> str:
     """
     text = f"{int(number):,d}"
     return text if _current == "en" else text.replace(",", "\u00a0")
+
+
+def yes_no(flag) -> str:
+    """A truth value as a sentence in the current language writes it: ``"tak"`` /
+    ``"nie"`` in Polish, ``"True"`` / ``"False"`` in English (there the printed rows
+    keep the value a reader would get from Python: ``np.allclose(...)`` is ``True``).
+
+    >>> set_language("pl"), yes_no(1 == 1), yes_no(False), set_language("en"), yes_no(True)
+    ('pl', 'tak', 'nie', 'en', 'True')
+    """
+    # TRANSLATORS: a truth value in a printed sentence ("agrees with ...: True")
+    return gettext("True") if bool(flag) else gettext("False")
 
 
 def N_(message: str) -> str:

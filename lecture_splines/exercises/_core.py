@@ -331,6 +331,11 @@ def _stale(previous: str, shell) -> str:
                  "{task})").format(task=_(previous))
     last = getattr(shell or _shell(), "last_execution_result", None)
     error = getattr(last, "error_in_exec", None) if last is not None else None
+    if isinstance(getattr(last, "error_before_exec", None), SyntaxError) or isinstance(error, SyntaxError):
+        return _("The answer cell did not run (a syntax error). Fix it, run it again, then this check.")
+    if isinstance(error, KeyboardInterrupt):
+        return _("The answer cell was stopped before it finished (it ran out of time: an endless "
+                 "loop?). Fix it, run it again, then this check.")
     if error is not None:
         text = str(error).strip()
         text = text if len(text) <= 200 else text[:200] + "..."
@@ -379,10 +384,12 @@ def to_expr(answer, symbols: dict[str, sp.Symbol], aliases: dict[str, str] | Non
                 raise AnswerError(
                     _("{what} uses {name}, which is not one of the names of this task: "
                       "{names}").format(what=what, name=name, names=", ".join(symbols))) from None
+            first = list(symbols)[:2]  # an example in this task's own names
+            example = " - ".join([f"2*{first[0]}"] + first[1:]) if first else "2*3"
             raise AnswerError(
                 _("{what} could not be parsed as a formula ({error}). Write it with the names "
-                  "{names}, e.g. \"3*(p_i - p_im1)\".").format(what=what, error=exc,
-                                                                names=", ".join(symbols))) from None
+                  "{names}, e.g. \"{example}\".").format(what=what, error=exc, example=example,
+                                                         names=", ".join(symbols))) from None
         if isinstance(expr, list):
             raise AnswerError(_("{what} should be one formula, not a list").format(what=what))
     elif isinstance(answer, (bool, np.bool_)):
@@ -552,6 +559,9 @@ def to_array(answer, shape: tuple[int, ...] | None = None,
         try:
             answer = parse_answer(text, {})
         except NotAnAnswer as exc:
+            if getattr(exc, "name", None) is not None:  # a name where numbers are asked for
+                raise AnswerError(_("{what} could not be read: `{name}` is not a number (this "
+                                    "task asks for numbers)").format(what=what, name=exc.name)) from None
             raise AnswerError(_("{what} could not be read as numbers: {error}").format(
                 what=what, error=exc)) from None
         if shape is not None and get_language() == "pl" and np.shape(
@@ -598,8 +608,10 @@ def _describe_shape(shape) -> str:
         return ngettext("a list of {n} number", "a list of {n} numbers", shape[0]).format(n=shape[0])
     if len(shape) == 2:
         # TRANSLATORS: the shape of a table, e.g. "3 rows of 4 numbers"
-        return ngettext("{rows} row of {cols} numbers", "{rows} rows of {cols} numbers",
-                        shape[0]).format(rows=shape[0], cols=shape[1])
+        # (two counts: the cols part has its own plural, "po 4 liczby" / "po 5 liczb")
+        numbers = ngettext("of {cols} number", "of {cols} numbers", shape[1]).format(cols=shape[1])
+        return ngettext("{rows} row {numbers}", "{rows} rows {numbers}",
+                        shape[0]).format(rows=shape[0], numbers=numbers)
     return _("an array")
 
 

@@ -8,7 +8,7 @@ import numpy as np
 
 from .. import catmull_rom as _cr
 from .. import style
-from ..i18n import N_
+from ..i18n import NP_, N_, pgettext
 from ..i18n import gettext as _
 from .._validate import check_choice, check_real
 from ._core import PointEditor
@@ -17,6 +17,11 @@ from ._core import PointEditor
 LECTURE_POINTS = np.array([(0, 0), (1, 2), (3, 3), (4, 1), (5, 0.5), (7, 2), (10, 3)], dtype=float)
 TAU_RANGE = (-0.5, 1.5)
 SAMPLES_PER_SEGMENT = 40
+#: The end rules as a student reads them (the code keeps the values of ``catmull_rom.ENDS``).
+# TRANSLATORS: the end rules of a Catmull-Rom curve, dropdown "ends" and caption: the lecture's
+# auxiliary points p₋₁ = p₀, a closed curve, points reflected at the ends
+ENDS_LABELS = {"lecture": NP_("ends", "lecture"), "closed": NP_("ends", "closed"),
+               "reflected": NP_("ends", "reflected")}
 
 
 class CatmullRomUI(PointEditor):
@@ -34,7 +39,7 @@ class CatmullRomUI(PointEditor):
         lo, hi = min(TAU_RANGE[0], self._tau0), max(TAU_RANGE[1], self._tau0)
         self._slider("tau", w.FloatSlider, self._tau0, lo, hi, 0.05, _("tension τ"), ".2f")
         # TRANSLATORS: label of the dropdown choosing the end rule (lecture, closed, reflected)
-        self._dropdown("ends", list(_cr.ENDS), self._ends0, _("ends"))
+        self._dropdown("ends", [(pgettext("ends", ENDS_LABELS[e]), e) for e in _cr.ENDS], self._ends0, _("ends"))
         self._toggle("tangents", self._tangents0, _("tangent vectors"))
         self._line(self.ax, "curve", **style.kw("curve", label=_("Catmull-Rom curve")))
         self._line(self.ax, "tangents", lambda: self.controls["tangents"].value,
@@ -56,8 +61,9 @@ class CatmullRomUI(PointEditor):
 
     def _caption_parts(self):
         c = self.controls
-        # TRANSLATORS: caption parts; {ends} is the code's value (lecture, closed, reflected)
-        return [f"τ = {c['tau'].value:.2f}", _("ends = {ends}").format(ends=c["ends"].value),
+        # TRANSLATORS: caption parts; {ends} is the end rule's label (lecture, closed, reflected)
+        ends = pgettext("ends", ENDS_LABELS[c["ends"].value])
+        return [f"τ = {c['tau'].value:.2f}", _("ends = {ends}").format(ends=ends),
                 _("tangents on") if c["tangents"].value else _("tangents off")]
 
 
