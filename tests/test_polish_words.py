@@ -104,6 +104,7 @@ def _text(value) -> str:
 
 #: English that is right in Polish text: names of works and of the end condition
 NAMES = re.compile(r"The\s+NURBS\s+Book|not-a-knot|Runge|Wolfram|"
+                   r"Computers\s+&(?:amp;)?\s+Mathematics\s+with\s+Applications|"
                    r"Use Iterative Non-Uniform B-Spline Curve \(Surface\) to Fitting Given Point Set")
 
 
@@ -150,6 +151,7 @@ def printed(text: str) -> str:
     t = re.sub(r"\$\$.*?\$\$|\\\(.*?\\\)|\$[^$\n]*\$", " ", t, flags=re.S)
     t = re.sub(r"`[^`]*`", " ", t)
     t = re.sub(r"(?:\b\w+|\))(?:[_.]\w+)+(\([^)]*\))?", " ", t)
+    t = re.sub(r"\b\w+=(['\"])[^'\"\n]*\1", " ", t)  # a keyword argument's value is code: ends='lecture'
     t = re.sub(r"\b\w+\s*=(?!=)", " ", t)  # name = value
     t = re.sub(r"\b[\w.-]+/", " ", t)  # folders
     return NAMES.sub(" ", re.sub(r"\b\w+\(", " ", t))
@@ -303,6 +305,8 @@ def test_the_scan_finds_english_and_booleans():
     assert not BOOLEANS.search(printed("`show_previous=True`")) and not BOOLEANS.search("ma=True")
     assert english_words(prose("użyj `closed` w kodzie; $\\tau = 0.5$")) == []
     assert english_words(printed("h_im1 * c_im1 + S(x)")) == []
+    assert english_words(printed("CatmullRom(5 punktów, ends='lecture')")) == []
+    assert english_words(printed("końce = lecture · węzły = równomierne")) == ["lecture"]
     assert {"lecture", "closed", "reflected", "chord"} <= option_values()
     assert not {"tak", "nie", "jest", "dla", "punkty", "krzywa"} & ENGLISH
 
