@@ -41,7 +41,7 @@ def test_a_name_where_numbers_are_asked_for_is_said_once(polish):
     with pytest.raises(AnswerError) as error:
         to_array("abc", what="twoja wartość S")
     message = str(error.value)
-    assert "`abc` nie jest liczbą" in message and message.count(":") <= 1
+    assert "`abc` nie jest liczbą" in message and ":" not in message
 
 
 @pytest.fixture

@@ -560,8 +560,8 @@ def to_array(answer, shape: tuple[int, ...] | None = None,
             answer = parse_answer(text, {})
         except NotAnAnswer as exc:
             if getattr(exc, "name", None) is not None:  # a name where numbers are asked for
-                raise AnswerError(_("{what} could not be read: `{name}` is not a number (this "
-                                    "task asks for numbers)").format(what=what, name=exc.name)) from None
+                raise AnswerError(_("{what}: `{name}` is not a number (this task asks for "
+                                    "numbers)").format(what=what, name=exc.name)) from None
             raise AnswerError(_("{what} could not be read as numbers: {error}").format(
                 what=what, error=exc)) from None
         if shape is not None and get_language() == "pl" and np.shape(
