@@ -25,7 +25,8 @@ ROOT = Path(__file__).resolve().parents[1] / "notebooks"
 NOTEBOOKS = sorted(p for p in ROOT.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
 
 #: a verdict that does not hold: False / np.False_ as a word (not ``name=False``), or a cross
-VERDICT_FALSE = re.compile(r"(?<![=\w.])(?:np\.)?False_?(?!\w)|[✗✘❌]")
+#: (the Polish edition prints ``yes_no(ok)``: "...: nie" ends the line or a column)
+VERDICT_FALSE = re.compile(r"(?<![=\w.])(?:np\.)?False_?(?!\w)|[✗✘❌]|(?<=:\s)nie(?=\s*$|\s{2,}|[,;)])")
 
 #: (notebook name, cell id) -> (number of False lines, why False is the lesson there);
 #: the same for the Polish notebook of the same name (cells keep their ids)
@@ -57,9 +58,10 @@ def false_lines(cell) -> list[str]:
 
 def test_the_pattern():
     says_false = ["tol = 1e-13: max |P^k - P*| < 1e-12: False", "agree: np.False_", "False",
-                  "✗ natural.property3", "M u agrees: False   M^T u agrees: True"]
+                  "✗ natural.property3", "M u agrees: False   M^T u agrees: True",
+                  "zgodność M u: nie   zgodność M^T u: tak", "  k = 1: U_1 = 0 < u_1 = 5/7 < U_5 = 2/3: nie"]
     not_verdicts = ["FastCanvas(footer_visible=False, resizable=False)", "True", "✓ all",
-                    "Falsework", "x.False"]
+                    "Falsework", "x.False", "wartość: nie da się odczytać", "zgodne: tak"]
     assert all(VERDICT_FALSE.search(s) for s in says_false)
     assert not any(VERDICT_FALSE.search(s) for s in not_verdicts)
 
