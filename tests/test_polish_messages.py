@@ -74,3 +74,17 @@ def test_an_interrupted_answer_cell_is_named(shell, capsys):
     assert not r1.ok and "stopped before it finished" in r1.message
     assert "KeyboardInterrupt" not in r1.message
     capsys.readouterr()
+
+
+def test_the_end_rules_are_shown_in_polish_and_kept_in_code(polish):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from lecture_splines.widgets import catmull_rom_ui
+
+    ui = catmull_rom_ui(ends="closed")
+    dropdown = ui.controls["ends"]
+    assert dropdown.options == (("z wykładu", "lecture"), ("krzywa zamknięta", "closed"), ("odbite", "reflected"))
+    assert dropdown.value == "closed" and "końce: krzywa zamknięta" in ui.caption_text()
+    set_language("en")
+    assert "ends = lecture" in catmull_rom_ui().caption_text()
