@@ -331,8 +331,10 @@ def _stale(previous: str, shell) -> str:
                  "{task})").format(task=_(previous))
     last = getattr(shell or _shell(), "last_execution_result", None)
     error = getattr(last, "error_in_exec", None) if last is not None else None
-    if isinstance(getattr(last, "error_before_exec", None), SyntaxError) or isinstance(error, SyntaxError):
-        return _("The answer cell did not run (a syntax error). Fix it, run it again, then this check.")
+    before = getattr(last, "error_before_exec", None) if last is not None else None
+    if isinstance(before, SyntaxError) or isinstance(error, SyntaxError):
+        return _("The answer cell did not run (a syntax error). Fix it, run it again, then "
+                 "this check.")
     if isinstance(error, KeyboardInterrupt):
         return _("The answer cell was stopped before it finished (it ran out of time: an endless "
                  "loop?). Fix it, run it again, then this check.")

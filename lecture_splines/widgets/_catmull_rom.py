@@ -39,7 +39,8 @@ class CatmullRomUI(PointEditor):
         lo, hi = min(TAU_RANGE[0], self._tau0), max(TAU_RANGE[1], self._tau0)
         self._slider("tau", w.FloatSlider, self._tau0, lo, hi, 0.05, _("tension τ"), ".2f")
         # TRANSLATORS: label of the dropdown choosing the end rule (lecture, closed, reflected)
-        self._dropdown("ends", [(pgettext("ends", ENDS_LABELS[e]), e) for e in _cr.ENDS], self._ends0, _("ends"))
+        labels = [(pgettext("ends", ENDS_LABELS[e]), e) for e in _cr.ENDS]
+        self._dropdown("ends", labels, self._ends0, _("ends"))
         self._toggle("tangents", self._tangents0, _("tangent vectors"))
         self._line(self.ax, "curve", **style.kw("curve", label=_("Catmull-Rom curve")))
         self._line(self.ax, "tangents", lambda: self.controls["tangents"].value,
