@@ -1,4 +1,5 @@
-/* lecture_splines._sorted_eval: a piecewise polynomial at sorted points, in one pass.
+/* lecture_splines._sorted_eval: a piecewise polynomial at sorted points, in one pass;
+ * and (collocation_solve, below) the square system of global B-spline interpolation.
  *
  * The compiled twin of the numpy path PiecewiseCubic._evaluate_sorted (which stays
  * the reference and the fallback when this module is not built): for sorted points
@@ -93,9 +94,144 @@ done:
     return result;
 }
 
+
+/* collocation_solve(u, knots, points, out, degree) -> 0, or k + 1 for a row k whose pivot
+ * was not positive (the caller then solves by LAPACK's gbsv instead).
+ *
+ * Global B-spline interpolation's square system N P = Q (The NURBS Book, section 9.2.1)
+ * in one pass: row k holds the p + 1 basis functions N_{s-p..s,p}(u_k) of its span s
+ * (U_s <= u_k < U_{s+1}, rows 0 and n the unit rows), computed by A2.2 in the operations
+ * and order of bspline._basis_table (the same numbers bit for bit); the banded matrix is
+ * factored by Gaussian elimination WITHOUT pivoting while it is filled, and solved for
+ * every column of Q. No pivoting is safe here: the collocation matrix of increasing
+ * parameters is totally positive (Karlin), and elimination without pivoting on a totally
+ * positive matrix is backward stable with positive pivots (de Boor and Pinkus, "Backward
+ * error analysis for totally positive linear systems", Numer. Math. 27, 1977; de Boor's
+ * SPLINT/BANFAC solve the same system this way). A pivot that is not positive (not
+ * expected) or a row whose span leaves the band makes the function give up (nonzero
+ * return, out partly written).
+ *   u       n + 1 strictly increasing parameters, u_0 = U_p, u_n = U_{n+1}
+ *   knots   n + p + 2 non-decreasing knots
+ *   points  (n + 1) * d data points, row-major; out: (n + 1) * d control points
+ */
+static PyObject *
+collocation_solve(PyObject *self, PyObject *args)
+{
+    Py_buffer u, knots, points, out;
+    Py_ssize_t p;
+    if (!PyArg_ParseTuple(args, "y*y*y*w*n", &u, &knots, &points, &out, &p))
+        return NULL;
+    PyObject *result = NULL;
+    double *work = NULL;
+    const Py_ssize_t dsz = (Py_ssize_t)sizeof(double);
+    const Py_ssize_t rows = u.len / dsz;
+    Py_ssize_t values, band, bytes;
+    if (u.len % dsz || knots.len % dsz || points.len % dsz || out.len % dsz
+        || p < 1 || p > 64 || rows < p + 1 || knots.len / dsz != rows + p + 1
+        || points.len != out.len || (points.len / dsz) % rows
+        || !checked_product(rows, 2 * p + 1, &band) || !checked_product(band, dsz, &bytes)) {
+        PyErr_SetString(PyExc_ValueError, "collocation_solve: inconsistent array sizes");
+        goto done;
+    }
+    values = points.len / dsz;
+    work = (double *)PyMem_Malloc((size_t)bytes);
+    if (work == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    {
+        const Py_ssize_t n = rows - 1, d = values / rows, w = 2 * p + 1;
+        const double *x = (const double *)u.buf, *U = (const double *)knots.buf;
+        const double *q = (const double *)points.buf;
+        double *P = (double *)out.buf;
+        double N[65], left[65], right[65];
+        Py_ssize_t failed = 0;
+        /* A[k * w + (j - k + p)] = entry (k, j), |j - k| <= p */
+        for (Py_ssize_t i = 0; i < band; i++)
+            work[i] = 0.0;
+        for (Py_ssize_t i = 0; i < values; i++)
+            P[i] = q[i];
+        Py_BEGIN_ALLOW_THREADS
+        Py_ssize_t s = p;
+        work[p] = 1.0;           /* row 0: C(u_0) = P_0 */
+        work[n * w + p] = 1.0;   /* row n: C(u_n) = P_n */
+        for (Py_ssize_t k = 1; k < n && !failed; k++) {
+            const double uk = x[k];
+            while (s < n && U[s + 1] <= uk)
+                s++;
+            if (s - p < k - p || s > k + p) {
+                failed = k + 1;
+                break;
+            }
+            N[0] = 1.0;
+            for (Py_ssize_t j = 1; j <= p; j++) {
+                left[j] = uk - U[s + 1 - j];
+                right[j] = U[s + j] - uk;
+                double saved = 0.0;
+                for (Py_ssize_t r = 0; r < j; r++) {
+                    double temp = right[r + 1] + left[j - r];
+                    if (j == 1)
+                        temp = 1.0 / temp;
+                    else
+                        temp = N[r] / temp;
+                    N[r] = right[r + 1] * temp + saved;
+                    saved = left[j - r] * temp;
+                }
+                N[j] = saved;
+            }
+            double *row = work + k * w;
+            for (Py_ssize_t r = 0; r <= p; r++)
+                row[s - p + r - k + p] = N[r];
+        }
+        /* elimination without pivoting, then back substitution */
+        for (Py_ssize_t k = 0; k <= n && !failed; k++) {
+            const double *pk = work + k * w;
+            const double pivot = pk[p];
+            if (!(pivot > 0.0) || !isfinite(pivot)) {
+                failed = k + 1;
+                break;
+            }
+            const Py_ssize_t last = k + p < n ? k + p : n;
+            for (Py_ssize_t r = k + 1; r <= last; r++) {
+                double *pr = work + r * w;
+                const double a = pr[k - r + p];
+                if (a == 0.0)
+                    continue;
+                const double m = a / pivot;
+                pr[k - r + p] = 0.0;
+                for (Py_ssize_t j = k + 1; j <= last; j++)
+                    pr[j - r + p] -= m * pk[j - k + p];
+                for (Py_ssize_t c = 0; c < d; c++)
+                    P[r * d + c] -= m * P[k * d + c];
+            }
+        }
+        for (Py_ssize_t k = n; k >= 0 && !failed; k--) {
+            const double *pk = work + k * w;
+            const Py_ssize_t last = k + p < n ? k + p : n;
+            for (Py_ssize_t c = 0; c < d; c++) {
+                double acc = P[k * d + c];
+                for (Py_ssize_t j = k + 1; j <= last; j++)
+                    acc -= pk[j - k + p] * P[j * d + c];
+                P[k * d + c] = acc / pk[p];
+            }
+        }
+        Py_END_ALLOW_THREADS
+        result = PyLong_FromSsize_t(failed);
+    }
+done:
+    PyMem_Free(work);
+    PyBuffer_Release(&u);
+    PyBuffer_Release(&knots);
+    PyBuffer_Release(&points);
+    PyBuffer_Release(&out);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"evaluate_sorted", evaluate_sorted, METH_VARARGS,
      "evaluate_sorted(t, out, breaks, origin, coefficients, piece, columns, width, shift)"},
+    {"collocation_solve", collocation_solve, METH_VARARGS,
+     "collocation_solve(u, knots, points, out, degree) -> 0 or the failing row + 1"},
     {NULL, NULL, 0, NULL},
 };
 

@@ -65,6 +65,11 @@ PARAMETERIZATIONS = ("uniform", "chord", "centripetal")
 # re-dispatches on every call, which costs more than the whole solve at n ~ 100.
 _gbsv = get_lapack_funcs("gbsv", dtype=np.float64)
 
+try:  # the compiled one-pass collocation solve (setup.py; optional: without it, gbsv)
+    from . import _sorted_eval as _native
+except ImportError:  # pragma: no cover (no C compiler at install time)
+    _native = None
+
 
 # --------------------------------------------------------------------------- checks
 def _check_degree(degree) -> int:
@@ -870,15 +875,36 @@ def interpolate_bspline(points, degree: int = 3, parameterization: str = "chord"
     check_choice(parameterization, "parameterization", PARAMETERIZATIONS)
     u = _parameters(Q, parameterization)
     U = _averaged_knots(u, p)
-    P = Q.copy() if p == 1 else _solve_collocation(u, U, p, Q)
     Q = Q.copy()  # the result keeps its own data points (never the caller's array)
+    P = Q.copy() if p == 1 else _solve_collocation(u, U, p, Q)
     Q.flags.writeable = False
     return BSplineInterpolant._trusted(
         U, P, p, params=u, points=Q, parameterization=parameterization
     )
 
 
+_NATIVE_MAX_DEGREE = 64  # (the C routine's fixed work rows)
+
+
 def _solve_collocation(u, U, p, Q):
+    """Control points of the square system N P = Q, p >= 2 (C-contiguous Q).
+
+    By the compiled ``_sorted_eval.collocation_solve`` when it is built: the basis
+    functions of every row (A2.2, the same numbers as :func:`_basis_table`) and
+    Gaussian elimination without pivoting in one pass, which is safe for the totally
+    positive collocation matrix (de Boor and Pinkus 1977; see the C source). It
+    gives up on a pivot that is not positive (not expected), and then, as without
+    the build, :func:`_solve_collocation_lapack` solves by LAPACK's gbsv with partial
+    pivoting. ``tests/test_bspline.py`` holds the two equal.
+    """
+    if _native is not None and p <= _NATIVE_MAX_DEGREE:
+        P = np.empty_like(Q)
+        if _native.collocation_solve(u, U, Q, P, p) == 0:
+            return P
+    return _solve_collocation_lapack(u, U, p, Q)
+
+
+def _solve_collocation_lapack(u, U, p, Q):
     """Control points of the square system N P = Q for averaged knots, p >= 2.
 
     With strictly increasing u and knots (9.8), U_{k+1} <= u_k < U_{k+p} for the

@@ -501,3 +501,91 @@ def test_plane_chord_lengths_equal_the_general_formula():
     Q3 = np.c_[Q, np.zeros(50)]
     for par in ("chord", "centripetal"):
         assert np.array_equal(parameters(Q, par), parameters(Q3, par))
+
+
+# ------------------------------------------- the compiled collocation solve
+def _native_or_skip():
+    import os
+
+    from lecture_splines import bspline
+
+    if bspline._native is None:
+        message = "lecture_splines._sorted_eval is not built (no C compiler at install time?)"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
+    return bspline
+
+
+@pytest.mark.parametrize("p", [2, 3, 4, 5, 7])
+@pytest.mark.parametrize("parameterization", ["uniform", "chord", "centripetal"])
+@pytest.mark.parametrize("n", [8, 9, 40, 300])
+def test_compiled_collocation_solve_equals_lapack(n, p, parameterization):
+    """The one-pass C solve (no pivoting: the matrix is totally positive) gives the
+    control points of LAPACK's pivoted gbsv to rounding (times the matrix's condition
+    number), with a residual as small."""
+    if n <= p:
+        pytest.skip("needs n > p")
+    bspline = _native_or_skip()
+    rng = np.random.default_rng(n + 10 * p)
+    t = np.sort(rng.uniform(0, 6 * np.pi, n))
+    Q = np.c_[(1 + t) * np.cos(t), (1 + t) * np.sin(t), rng.normal(size=n)]
+    u = bspline._parameters(Q, parameterization)
+    U = bspline._averaged_knots(u, p)
+    P = np.empty_like(Q)
+    assert bspline._native.collocation_solve(u, U, Q, P, p) == 0
+    ref = bspline._solve_collocation_lapack(u, U, p, Q)
+    N = collocation_matrix(u, U, p, format="dense")
+    scale = np.abs(ref).max()
+    tol = 64 * np.finfo(float).eps * np.linalg.cond(N) * scale
+    np.testing.assert_allclose(P, ref, rtol=0, atol=tol)
+    residual = np.abs(N @ P - Q).max()
+    assert residual <= max(4 * np.abs(N @ ref - Q).max(), 64 * np.finfo(float).eps * scale)
+    c = interpolate_bspline(Q, p, parameterization)
+    np.testing.assert_array_equal(c.control_points, P)
+    at_params = de_boor(c.params, c.knots, c.control_points, p)
+    np.testing.assert_allclose(at_params, Q, rtol=0, atol=1e-12 * np.abs(Q).max())
+
+
+def test_collocation_without_the_compiled_solve(monkeypatch):
+    """Without the build (or past its degree limit) gbsv solves: the same curve."""
+    from lecture_splines import bspline
+
+    Q = random_points(30, 2, seed=4)
+    fast = interpolate_bspline(Q, 3)
+    monkeypatch.setattr(bspline, "_native", None)
+    slow = interpolate_bspline(Q, 3)
+    np.testing.assert_allclose(fast.control_points, slow.control_points, rtol=0, atol=1e-12)
+    monkeypatch.undo()
+    monkeypatch.setattr(bspline, "_NATIVE_MAX_DEGREE", 2)
+    np.testing.assert_array_equal(interpolate_bspline(Q, 3).control_points, slow.control_points)
+
+
+def test_compiled_collocation_solve_gives_up_and_checks_sizes():
+    """A row whose span leaves the band (a singular matrix) returns the failing row
+    + 1 (the caller falls back to gbsv); inconsistent sizes raise, and no product of
+    sizes can wrap around."""
+    bspline = _native_or_skip()
+    native = bspline._native
+    U5 = np.array([0, 0, 0, 0.3, 0.6, 1, 1, 1])  # p = 2, five control points
+    Q5 = np.arange(10.0).reshape(5, 2)
+    # u_1..u_3 all in [0.6, 1): rows 1..4 only reach columns 2..4 (Schoenberg-Whitney fails)
+    assert native.collocation_solve(np.array([0, 0.7, 0.8, 0.9, 1]), U5, Q5, np.empty_like(Q5), 2) == 2
+    u = np.array([0.0, 0.5, 0.6, 1.0])
+    U = np.array([0, 0, 0, 0.55, 1, 1, 1.0])
+    Q = np.arange(8.0).reshape(4, 2)
+    P = np.empty_like(Q)
+    assert native.collocation_solve(u, U, Q, P, 2) == 0
+    N = collocation_matrix(u, U, 2, format="dense")
+    np.testing.assert_allclose(N @ P, Q, atol=1e-13)
+    bad = [
+        (u, U[:-1], Q, P, 2),  # knots: n + p + 2 needed
+        (u, U, Q, np.empty((3, 2)), 2),  # out's size
+        (u, U, Q[:3], P[:3], 2),  # points not a multiple of the rows
+        (u, U, Q, P, 0),
+    ]
+    for args in bad[:4]:
+        with pytest.raises(ValueError, match="inconsistent array sizes"):
+            native.collocation_solve(*args)
+    with pytest.raises(ValueError, match="inconsistent array sizes"):
+        native.collocation_solve(u, U, Q, P, 2**62)
