@@ -1,5 +1,6 @@
 /* lecture_splines._sorted_eval: a piecewise polynomial at sorted points, in one pass;
- * and (collocation_solve, below) the square system of global B-spline interpolation.
+ * and (below) two linear solves: spd_tridiagonal_solve for the cubic splines' systems and
+ * collocation_solve, the square system of global B-spline interpolation.
  *
  * The compiled twin of the numpy path PiecewiseCubic._evaluate_sorted (which stays
  * the reference and the fallback when this module is not built): for sorted points
@@ -227,9 +228,122 @@ done:
     return result;
 }
 
+/* spd_tridiagonal_solve(diag, off, rhs, out) -> 0, or i + 1 for a pivot i that was not
+ * positive (the caller then solves by LAPACK's dptsv, which reports it).
+ *
+ * A symmetric positive definite tridiagonal system (diag m >= 2, off m - 1, rhs and out
+ * m * k row-major) by the two-ended ("twisted") LDL^T elimination: the rows above the
+ * middle row t = (m - 1) / 2 are eliminated downwards from row 0 and the rows below it
+ * upwards from row m - 1, in the same loop, then row t is solved and the solution is
+ * substituted outwards. Each half is the Thomas algorithm / dpttrf + dpttrs on its own
+ * rows; running the two sweeps side by side lets the processor overlap their
+ * dependent divisions (one chain of m steps becomes two of m / 2), and the factor and
+ * the solve share one pass. For a symmetric positive definite matrix every pivot of
+ * either sweep, and the middle one, is a ratio of principal minors, hence positive:
+ * the elimination needs no pivoting and is backward stable like dptsv (tested equal).
+ */
+static PyObject *
+spd_tridiagonal_solve(PyObject *self, PyObject *args)
+{
+    Py_buffer diag, off, rhs, out;
+    if (!PyArg_ParseTuple(args, "y*y*y*w*", &diag, &off, &rhs, &out))
+        return NULL;
+    PyObject *result = NULL;
+    double *inv = NULL;
+    const Py_ssize_t dsz = (Py_ssize_t)sizeof(double);
+    const Py_ssize_t m = diag.len / dsz;
+    Py_ssize_t bytes;
+    if (diag.len % dsz || off.len % dsz || rhs.len % dsz || out.len % dsz || m < 2
+        || off.len / dsz != m - 1 || rhs.len != out.len || rhs.len == 0 || (rhs.len / dsz) % m
+        || !checked_product(m, dsz, &bytes)) {
+        PyErr_SetString(PyExc_ValueError, "spd_tridiagonal_solve: inconsistent array sizes");
+        goto done;
+    }
+    inv = (double *)PyMem_Malloc((size_t)bytes);
+    if (inv == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    {
+        const Py_ssize_t k = (rhs.len / dsz) / m, t = (m - 1) / 2;
+        const double *d = (const double *)diag.buf, *e = (const double *)off.buf;
+        const double *b = (const double *)rhs.buf;
+        double *x = (double *)out.buf;
+        Py_ssize_t failed = 0;
+        Py_BEGIN_ALLOW_THREADS
+        /* inv[i] = 1 / pivot i; top sweep over rows 0..t-1, bottom over m-1..t+1 */
+        double pt = d[0], pb = d[m - 1];
+        inv[0] = 1.0 / pt;
+        inv[m - 1] = 1.0 / pb;
+        for (Py_ssize_t c = 0; c < k; c++) {
+            x[c] = b[c];
+            x[(m - 1) * k + c] = b[(m - 1) * k + c];
+        }
+        for (Py_ssize_t j = 1; j <= m - 2 - t; j++) { /* (t - 1 <= m - 2 - t) */
+            const Py_ssize_t r = m - 1 - j;
+            const double lb = e[r] * inv[r + 1];
+            pb = d[r] - lb * e[r];
+            inv[r] = 1.0 / pb;
+            for (Py_ssize_t c = 0; c < k; c++)
+                x[r * k + c] = b[r * k + c] - lb * x[(r + 1) * k + c];
+            const Py_ssize_t i = j;
+            if (i <= t - 1) {
+                const double lt = e[i - 1] * inv[i - 1];
+                pt = d[i] - lt * e[i - 1];
+                inv[i] = 1.0 / pt;
+                for (Py_ssize_t c = 0; c < k; c++)
+                    x[i * k + c] = b[i * k + c] - lt * x[(i - 1) * k + c];
+            }
+        }
+        /* the middle row t (t + 1 <= m - 1 since m >= 2) */
+        {
+            const double lb = e[t] * inv[t + 1];
+            const double lt = t > 0 ? e[t - 1] * inv[t - 1] : 0.0;
+            double p = d[t] - lb * e[t];
+            if (t > 0)
+                p -= lt * e[t - 1];
+            inv[t] = 1.0 / p;
+            for (Py_ssize_t c = 0; c < k; c++) {
+                double acc = b[t * k + c] - lb * x[(t + 1) * k + c];
+                if (t > 0)
+                    acc -= lt * x[(t - 1) * k + c];
+                x[t * k + c] = acc * inv[t];
+            }
+        }
+        for (Py_ssize_t i = 0; i < m; i++) {
+            if (!(inv[i] > 0.0) || !isfinite(inv[i])) { /* (a pivot <= 0, inf, 0 or NaN) */
+                failed = i + 1;
+                break;
+            }
+        }
+        if (!failed) {
+            /* outwards from t: up to row 0 and down to row m - 1, side by side */
+            for (Py_ssize_t j = 1; j <= m - 1 - t; j++) { /* (t <= m - 1 - t) */
+                const Py_ssize_t r = t + j, i = t - j;
+                for (Py_ssize_t c = 0; c < k; c++)
+                    x[r * k + c] = (x[r * k + c] - e[r - 1] * x[(r - 1) * k + c]) * inv[r];
+                if (i >= 0)
+                    for (Py_ssize_t c = 0; c < k; c++)
+                        x[i * k + c] = (x[i * k + c] - e[i] * x[(i + 1) * k + c]) * inv[i];
+            }
+        }
+        Py_END_ALLOW_THREADS
+        result = PyLong_FromSsize_t(failed);
+    }
+done:
+    PyMem_Free(inv);
+    PyBuffer_Release(&diag);
+    PyBuffer_Release(&off);
+    PyBuffer_Release(&rhs);
+    PyBuffer_Release(&out);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"evaluate_sorted", evaluate_sorted, METH_VARARGS,
      "evaluate_sorted(t, out, breaks, origin, coefficients, piece, columns, width, shift)"},
+    {"spd_tridiagonal_solve", spd_tridiagonal_solve, METH_VARARGS,
+     "spd_tridiagonal_solve(diag, off, rhs, out) -> 0 or the failing pivot + 1"},
     {"collocation_solve", collocation_solve, METH_VARARGS,
      "collocation_solve(u, knots, points, out, degree) -> 0 or the failing row + 1"},
     {NULL, NULL, 0, NULL},

@@ -222,6 +222,58 @@ def test_thomas_equals_lapack(m, k):
     assert np.allclose(dense @ u_thomas, rhs)
 
 
+@pytest.mark.parametrize("m", [2, 3, 4, 5, 50, 51, 20001])
+@pytest.mark.parametrize("k", [None, 1, 3])
+def test_compiled_tridiagonal_solve_equals_dptsv(m, k):
+    """The two-ended compiled sweep (both halves side by side) and LAPACK dptsv agree
+    to rounding, for one and for several right-hand sides, with and without ``out``."""
+    from lecture_splines import natural
+
+    rng = np.random.default_rng(m)
+    h = rng.uniform(1e-3, 1.0, m + 1)
+    diag, off = 2 * (h[:-1] + h[1:]), h[1:-1].copy()
+    rhs = rng.normal(size=(m,) if k is None else (m, k))
+    with sorted_path("compiled"):
+        fast = ptsv(diag, off, rhs)
+        into = np.empty_like(rhs)
+        assert ptsv(diag, off, rhs, out=into) is into
+    with mock.patch.object(natural, "_native", None):
+        ref = ptsv(diag, off, rhs)
+    assert np.array_equal(into, fast)
+    np.testing.assert_allclose(fast, ref, rtol=0, atol=64 * np.finfo(float).eps * np.abs(ref).max())
+    assert np.array_equal(ptsv(diag[:1], off[:0], rhs[:1], out=into[:1]), rhs[:1] / diag[0])
+
+
+def test_compiled_tridiagonal_solve_refuses_and_falls_back():
+    """A matrix that is not positive definite: the compiled sweep returns the pivot
+    and ptsv reports it through dptsv; inconsistent sizes raise."""
+    from lecture_splines import natural
+
+    native = natural._native
+    if native is None:
+        sorted_path("compiled")
+    d, e, b = np.array([1.0, -5.0, 2.0]), np.array([1.0, 1.0]), np.ones(3)
+    assert native.spd_tridiagonal_solve(d, e, b, np.empty(3)) != 0
+    with pytest.raises(ValueError, match="not positive definite"):
+        ptsv(d, e, b)
+    for args in [(d, e[:1], b, np.empty(3)), (d, e, b, np.empty(2)), (d[:1], e[:0], b[:1], np.empty(1)),
+                 (d, e, np.ones(4), np.empty(4))]:
+        with pytest.raises(ValueError, match="inconsistent array sizes"):
+            native.spd_tridiagonal_solve(*args)
+
+
+def test_spline_without_the_compiled_solve_is_the_same():
+    from lecture_splines import natural
+
+    x = nonuniform(300, seed=3)
+    y = np.stack([np.sin(x), np.cos(2 * x)], axis=1)
+    fast = NaturalCubicSpline(x, y)
+    with mock.patch.object(natural, "_native", None):
+        slow = NaturalCubicSpline(x, y)
+    np.testing.assert_allclose(fast.coefficients, slow.coefficients, rtol=1e-12, atol=1e-13)
+    assert np.array_equal(fast(x), y)
+
+
 def test_thomas_trace():
     sweep = thomas([0, 1, 1], [4, 4, 4], [1, 1, 0], [5, 6, 5], trace=True)
     assert np.allclose(sweep.upper_prime, [1 / 4, 4 / 15, 0])
