@@ -78,7 +78,7 @@ def run_notebook(path: Path, timeout: int = 600, cells: list | None = None) -> f
     return total
 
 
-def profile(name: str, top: int = 8):
+def profile(name: str, top: int = int(os.environ.get("BENCH_TOP_CELLS", "8"))):
     """The slowest code cells of one Run All of the notebook whose name contains ``name``."""
     (path,) = [NOTEBOOKS / n for n in TOPICS if name in n]
     cells: list = []

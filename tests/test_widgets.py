@@ -680,6 +680,33 @@ def test_blitted_image_equals_full_redraw(name, interactive):
     np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), blitted)
 
 
+@pytest.mark.parametrize("interactive", MODES)
+def test_view_change_redraws_only_the_upper_axes_with_the_full_draws_pixels(interactive, monkeypatch):
+    """A new degree refits the B-spline view: after the first time only the upper axes
+    is drawn again, on the cached rest of the figure (no full draw), and the canvas is
+    the full draw's pixel for pixel, at every degree; a full draw drops the cache."""
+    ui = bspline_interpolation_ui(interactive=interactive)
+    full = []
+    draw = ui.canvas.draw
+    monkeypatch.setattr(ui.canvas, "draw", lambda: (full.append(1), draw())[1])
+    slider = ui.controls["degree"]
+    views = set()
+    for step, degree in enumerate((5, 2, 4, 1, 3, 5)):
+        slider.value = degree
+        views.add((ui.ax.get_xlim(), ui.ax.get_ylim()))
+        assert ui._without_view is not None  # the partial path ran
+        image = np.asarray(ui.canvas.buffer_rgba()).copy()
+        if step % 2:  # (a full draw now and then: the cache is dropped and built again)
+            ui.update(full=True)
+            np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), image)
+            assert ui._without_view is None
+            full.clear()
+        else:
+            assert not full
+    assert len(views) >= 4  # the view did change with the degree
+    assert_fitted(ui)
+
+
 def test_axes_limits_fixed_while_dragging():
     ui = catmull_rom_ui(interactive=False)
     lims = ui.ax.get_xlim(), ui.ax.get_ylim()

@@ -193,6 +193,8 @@ class PointEditor:
         self._dynamic = []  # animated artists, drawn by blitting
         self._curves = {}  # name -> (artist, shown() -> bool); hidden when invalid
         self._background = None
+        self._without_view = None  # (key, pixels): the figure without self.ax (see _redraw_view)
+        self._drawing_without = False
         self._drag_index = None
         self._suspend = 0  # >0 while the toolkit itself sets control values
         self._handle = None  # static display handle
@@ -458,11 +460,12 @@ class PointEditor:
         the legend (after the artists' visibility is set, which it copies).
         """
         self._points_line.set_data(self._points[:, 0], self._points[:, 1])
+        view = False  # the view of self.ax changed (its axes must be drawn again)
         if self._background is None:
             self._set_view()
             full = legend = True
         elif rescale and self._out_of_view():
-            full = self._set_view() or full  # before computing: some topics use the view
+            view = self._set_view()  # before computing: some topics use the view
         try:
             with np.errstate(all="ignore"):
                 state = self._compute()
@@ -481,7 +484,10 @@ class PointEditor:
         if legend:
             self._legend()
         full = self._after_apply() or full or legend
-        self._redraw(full)
+        if view and not full:
+            self._redraw_view()
+        else:
+            self._redraw(full or view)
         self._update_geometry()
         self._message_widget.value = (
             "" if not self.message
@@ -587,11 +593,46 @@ class PointEditor:
 
     # ---------------------------------------------------------------- drawing
     def _on_draw(self, event):
-        if self.canvas.is_saving():  # savefig draws animated artists itself
+        if self.canvas.is_saving() or self._drawing_without:  # savefig draws animated artists itself
             return
+        self._without_view = None  # a full draw: whatever else changed, that image is stale
         self._background = self.canvas.copy_from_bbox(self.fig.bbox)
         for artist in self._dynamic:
             self.fig.draw_artist(artist)
+
+    def _static_key(self):
+        """Everything of the static image outside ``self.ax`` that an update can change:
+        the other axes' limits, positions and visibility, ``self.ax``'s position, the
+        legends. (Anything else that changes it asks for a full draw, which drops the
+        cached image.)"""
+        others = tuple((a.get_xlim(), a.get_ylim(), a.get_position().bounds, a.get_visible())
+                       for a in self.fig.axes if a is not self.ax)
+        return others, self.ax.get_position().bounds, tuple(map(id, self.fig.legends))
+
+    def _redraw_view(self):
+        """Only the view of ``self.ax`` changed (new limits): draw that axes again on the
+        cached image of the rest of the figure, instead of the whole figure (the other
+        panel and the legend are most of a full draw's text rendering). The result is
+        the full draw's, pixel for pixel (tested): ``self.ax`` overlaps nothing else,
+        so the order in which the parts are drawn does not matter."""
+        key = self._static_key()
+        if self._background is None or self._without_view is None or self._without_view[0] != key:
+            # the rest of the figure on its own, once (then each view change reuses it)
+            renderer = self.canvas.get_renderer()
+            visible = self.ax.get_visible()
+            self._drawing_without = True
+            try:
+                self.ax.set_visible(False)
+                renderer.clear()
+                self.fig.draw(renderer)
+            finally:
+                self.ax.set_visible(visible)
+                self._drawing_without = False
+            self._without_view = (key, self.canvas.copy_from_bbox(self.fig.bbox))
+        self.canvas.restore_region(self._without_view[1])
+        self.fig.draw_artist(self.ax)  # (its animated artists are left out, as in a full draw)
+        self._background = self.canvas.copy_from_bbox(self.fig.bbox)
+        self._redraw(False)
 
     def _redraw(self, full=False):
         if full or self._background is None:
