@@ -1,18 +1,24 @@
-"""Issue 7, "feeling instant": interaction latency of each topic demo in a real browser.
+"""Issues 7 and 23, "instant on the projector": latency of each topic demo in a real browser.
 
 ``python -m benchmarks browser``. JupyterLab + headless Chromium (helpers shared with
-tests/browser/lab.py). For each topic notebook: Run All, then medians over N actions of
-- slider key press -> the canvas shows its final new image (target <= 100 ms),
-- drag release (mouseup) -> the canvas shows its final new image (target <= 150 ms).
+tests/browser/lab.py). For each topic notebook, at two screens - a 1280x720 page and a
+1920x1080 projector at 150 % zoom (the same CSS page at device pixel ratio 1.5, so a
+figure has 2.25x the pixels) - Run All, then medians over N actions of
+- slider key press -> the canvas shows its final new image (target <= 50 ms),
+- drag release (mouseup) -> the canvas shows its final new image (target <= 80 ms),
+and one paced drag (a move every 16 ms, as a hand at 60 Hz, for about a second):
+the distinct images drawn while the button is down, per second (target >= 20 fps).
 Both ends are timed in the page with performance.now(): the keydown / mouseup event and
 ipympl's drawImage onto the image canvas (a wrapped drawImage records every frame and
 its pixel hash; the latency ends at the first frame equal to the settled image). The
 browser paints that canvas on its next frame (<= 16 ms later), not included.
 After each action the settled canvas is compared with the kernel's figure (as in the
-tests); actions that end with a different canvas (lost frames) are counted.
+tests); actions that end with a different canvas (lost frames) are counted (target: none).
+The notebook view is measured, not the deck (the same canvas in a bigger page).
 """
 from __future__ import annotations
 
+import math
 import statistics
 import sys
 import tempfile
@@ -23,9 +29,16 @@ sys.path.insert(0, str(ROOT / "tests" / "browser"))
 import lab  # noqa: E402  (tests/browser/lab.py)
 
 N_ACTIONS = 11
-KEY_TARGET_MS = 100
-DRAG_TARGET_MS = 150
+KEY_TARGET_MS = 50
+DRAG_TARGET_MS = 80
+FPS_TARGET = 20
 DRAG_PX = 30  # each drag moves point 1 by this much and the next one back
+PACED_MOVES, PACED_MS = 60, 16  # the paced drag: 60 moves, one every 16 ms
+#: (label, CSS viewport, device pixel ratio)
+SCREENS = [
+    ("1280x720", {"width": 1280, "height": 720}, 1.0),
+    ("1920x1080@150%", {"width": 1280, "height": 720}, 1.5),
+]
 
 
 MAX_MISMATCH = 1e-4  # as in tests/browser: the settled canvas must equal the kernel's figure
@@ -112,9 +125,44 @@ def drag_latencies(nb: lab.Notebook, n: int) -> Stats:
     return stats
 
 
-def bench_notebook(browser, server: lab.LabServer, name: str, n: int = N_ACTIONS):
-    stem = name.removesuffix(".ipynb")
-    page = lab.new_page(browser)
+def paced_drag_fps(nb: lab.Notebook) -> str:
+    """Distinct images per second drawn while point 1 is dragged by a paced hand."""
+    geo = nb.geometry()
+    (w, h), (x, y) = geo["canvas"], geo["points_px"][1]
+    sx, sy = (1 if x < w / 2 else -1), (1 if y < h / 2 else -1)
+    x0, y0 = nb.to_page(geo, (x, y))
+    nb.page.evaluate(lab.PROBE_INSTALL_JS, "drag")
+    mouse = nb.page.mouse
+    mouse.move(x0, y0)
+    mouse.down()
+    t_down = nb.page.evaluate("() => performance.now()")
+    for k in range(1, PACED_MOVES + 1):  # out and back along a small loop
+        phase = 2 * math.pi * k / PACED_MOVES
+        mouse.move(x0 + sx * DRAG_PX * math.sin(phase / 2), y0 + sy * DRAG_PX * (1 - math.cos(phase)) / 2)
+        nb.page.wait_for_timeout(PACED_MS)
+    t_up = nb.page.evaluate("() => performance.now()")
+    mouse.up()
+    try:
+        lab.settle(nb)
+    except Exception:  # noqa: BLE001 - no frame at all: 0 fps
+        pass
+    result = nb.page.evaluate(lab.PROBE_RESULT_JS)
+    hashes, last = 0, None
+    for t, digest in result["frames"]:
+        if t_down <= t <= t_up and digest != last:
+            hashes += 1
+        last = digest
+    fps = hashes / max((t_up - t_down) / 1000, 1e-9)
+    stale = lab.image_mismatch(nb.kernel_image(), nb.browser_image()) > MAX_MISMATCH
+    status = "MISSED" if fps < FPS_TARGET else "STALE" if stale else "ok"
+    return (f"{fps:7.1f} fps  ({hashes} images in {t_up - t_down:.0f} ms"
+            f"{', ended stale' if stale else ''})  target >= {FPS_TARGET} fps  {status}")
+
+
+def bench_notebook(browser, server: lab.LabServer, name: str, n: int = N_ACTIONS, screen=SCREENS[0]):
+    label, viewport, ratio = screen
+    stem = f"{name.removesuffix('.ipynb')} @{label}"
+    page = lab.new_page(browser, viewport=viewport, device_scale_factor=ratio)
     try:
         nb = lab.Notebook(page, server, name).open()
         nb.run_all()
@@ -133,6 +181,7 @@ def bench_notebook(browser, server: lab.LabServer, name: str, n: int = N_ACTIONS
         else:
             yield f"{stem}: no .ls-slider-* slider"
         yield drag_latencies(nb, n).line(f"{stem}: drag release -> new image", DRAG_TARGET_MS)
+        yield f"{stem + ': images while dragging':<62s} {paced_drag_fps(nb)}"
     finally:
         page.context.close()
         server.shutdown_kernels()
@@ -145,7 +194,7 @@ def run(notebooks=None):
         return
     from playwright.sync_api import sync_playwright
 
-    names = list(notebooks or lab.TOPIC_NOTEBOOKS)
+    names = [n for n in lab.TOPIC_NOTEBOOKS if not notebooks or any(a in n for a in notebooks)]
     yield (
         f"medians of {N_ACTIONS} actions (after one warm-up) in headless Chromium; "
         "time from keydown / mouseup to the canvas showing its final image"
@@ -156,11 +205,12 @@ def run(notebooks=None):
             with sync_playwright() as pw:
                 browser = lab.launch_browser(pw)
                 try:
-                    for name in names:
-                        if not (server.notebook_dir / name).exists():
-                            yield f"{name}: missing, not measured"
-                            continue
-                        yield from bench_notebook(browser, server, name)
+                    for screen in SCREENS:
+                        for name in names:
+                            if not (server.notebook_dir / name).exists():
+                                yield f"{name}: missing, not measured"
+                                continue
+                            yield from bench_notebook(browser, server, name, screen=screen)
                 finally:
                     browser.close()
         finally:

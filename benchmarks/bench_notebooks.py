@@ -1,6 +1,6 @@
 """Run All of every topic notebook (00-06) against a minimal notebook, side by side.
 
-The target (issue 12): Run All from a fresh kernel takes at most 3x the time of a
+The target (issue 23; 3x in issue 12): Run All from a fresh kernel takes at most 2x the time of a
 minimal notebook that imports numpy, sympy, matplotlib and lecture_splines and draws
 one figure. The minimal notebook is written to a temp dir here. Each run starts a
 fresh kernel (nbclient, the ``python3`` kernel of this environment) and executes every
@@ -27,7 +27,7 @@ from nbclient import NotebookClient
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 TOPICS = sorted(p.name for p in NOTEBOOKS.glob("0[0-6]_*.ipynb"))
-TARGET = 3.0
+TARGET = 2.0  # issue 23 (was 3x, issue 12)
 
 MINIMAL_CELLS = [
     "%matplotlib inline\n"
