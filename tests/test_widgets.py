@@ -707,6 +707,40 @@ def test_view_change_redraws_only_the_upper_axes_with_the_full_draws_pixels(inte
     assert_fitted(ui)
 
 
+@pytest.mark.parametrize("interactive", MODES)
+def test_mouse_moves_are_coalesced_in_an_event_loop(interactive, monkeypatch):
+    """In the kernel's event loop, moves that arrive together are drawn once, at the
+    latest position; a release right after them draws the final state itself."""
+    import asyncio
+
+    ui = catmull_rom_ui(interactive=interactive)
+    updates = []
+    update = ui.update
+    monkeypatch.setattr(ui, "update", lambda **kw: (updates.append(ui.points[1].copy()), update(**kw))[1])
+    async def burst(release):
+        x, y = ui.ax.transData.transform(ui.points[1])
+        ui._on_press(MouseEvent("button_press_event", ui.canvas, x, y, button=1))
+        for k in range(1, 6):
+            ui._on_motion(MouseEvent("motion_notify_event", ui.canvas, x + 3 * k, y, button=1))
+        assert not updates  # nothing drawn yet: one redraw is scheduled
+        if release:
+            ui._on_release(MouseEvent("button_release_event", ui.canvas, x + 20, y, button=1))
+        await asyncio.sleep(0)
+        await asyncio.sleep(0)
+
+    start = ui.points[1]
+    asyncio.run(burst(release=False))
+    assert len(updates) == 1  # drawn once, at the latest position
+    np.testing.assert_array_equal(updates[0], ui.points[1])
+    assert updates[0][0] > start[0]
+    ui._on_release(MouseEvent("button_release_event", ui.canvas, *ui.ax.transData.transform(ui.points[1]), button=1))
+    updates.clear()
+    asyncio.run(burst(release=True))
+    assert len(updates) == 1  # the release's own update; the scheduled one is dropped
+    np.testing.assert_array_equal(updates[0], ui.points[1])
+    check_state(ui)
+
+
 def test_axes_limits_fixed_while_dragging():
     ui = catmull_rom_ui(interactive=False)
     lims = ui.ax.get_xlim(), ui.ax.get_ylim()

@@ -16,7 +16,11 @@ Why it feels instant
       ``draw_idle``, which costs an extra browser -> kernel round trip.
     * A full draw happens only when something in the background changes (axes
       limits, legend); limits stay fixed while dragging, so the browser's
-      pixel -> data mapping stays valid.
+      pixel -> data mapping stays valid. When only the view of the main axes
+      changes, that axes alone is drawn again over a cached image of the rest.
+    * Mouse moves are coalesced: in the kernel's event loop a move only moves the
+      point and schedules one redraw, so moves that arrive while a frame is being
+      made are drawn together, never queued up behind each other.
 
 Interactive or static
     ``interactive=None`` (default) uses ipympl's ``Canvas`` when ipympl imports
@@ -149,6 +153,16 @@ def _interactive_canvas(fig):
     return canvas
 
 
+def _running_loop():
+    """The asyncio loop running in this thread (the kernel's, in a notebook), or None."""
+    import asyncio
+
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
 def _html_text(text: str) -> str:
     return html.escape(text, quote=False)
 
@@ -195,6 +209,7 @@ class PointEditor:
         self._background = None
         self._without_view = None  # (key, pixels): the figure without self.ax (see _redraw_view)
         self._drawing_without = False
+        self._motion_pending = False  # a redraw for the latest mouse move is scheduled
         self._drag_index = None
         self._suspend = 0  # >0 while the toolkit itself sets control values
         self._handle = None  # static display handle
@@ -704,9 +719,25 @@ class PointEditor:
         if self._drag_index is None or event.x is None:
             return
         self._move(self._drag_index, self._event_xy(event))
-        self.update(rescale=False)  # limits stay fixed while dragging
+        loop = _running_loop()
+        if loop is None:  # (no event loop: called directly, as in the tests)
+            self.update(rescale=False)  # limits stay fixed while dragging
+        elif not self._motion_pending:
+            # Coalesce: the point moves now, the figure is redrawn once the kernel has
+            # taken the moves already waiting (a slow frame must not queue up a backlog
+            # that the release then waits behind); one redraw shows the latest position.
+            self._motion_pending = True
+            loop.call_soon(self._flush_motion)
+
+    def _flush_motion(self):
+        if not self._motion_pending:
+            return
+        self._motion_pending = False
+        if self._drag_index is not None:  # (else the release has drawn the final state)
+            self.update(rescale=False)
 
     def _on_release(self, event):
+        self._motion_pending = False
         if self._drag_index is None:
             return
         i, self._drag_index = self._drag_index, None
