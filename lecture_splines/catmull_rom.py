@@ -130,10 +130,12 @@ def _extended_intervals(delta: np.ndarray, ends: str) -> np.ndarray:
 
 @lru_cache(maxsize=None)
 def _nonuniform_functions():
-    """Numeric (matrix, tangent, basis) from the derivation, built once per process.
+    """Numeric (matrix, tangent) from the derivation, built once per process.
 
     ``matrix(tau, D_{j-1}, D_j, D_{j+1})`` -> 16 entries of M row by row;
-    ``tangent(tau, q_{-1}, q_0, q_1, D_-, D_+)``; ``basis(u, tau, D..)`` -> b1..b4.
+    ``tangent(tau, q_{-1}, q_0, q_1, D_-, D_+)``. (The basis functions, which only
+    :meth:`CatmullRom.evaluate_by_basis` needs, are :func:`_nonuniform_basis_function`:
+    deriving them in Horner form is most of the SymPy work, so a curve does not pay it.)
     """
     from .symbolic import catmull_rom as sym
 
@@ -141,9 +143,16 @@ def _nonuniform_functions():
                          modules="numpy", cse=True)
     tangent = sp.lambdify((sym.tau, *sym.tangent_points, *sym.tangent_deltas),
                           sym.nonuniform_tangent(), modules="numpy", cse=True)
-    basis = codegen.lambdify_horner((sym.u, sym.tau, *sym.deltas),
-                                    sym.nonuniform_basis_functions(), wrt=sym.u)
-    return matrix, tangent, basis
+    return matrix, tangent
+
+
+@lru_cache(maxsize=None)
+def _nonuniform_basis_function():
+    """``basis(u, tau, D_{j-1}, D_j, D_{j+1})`` -> b1..b4 (Horner in u), once per process."""
+    from .symbolic import catmull_rom as sym
+
+    return codegen.lambdify_horner((sym.u, sym.tau, *sym.deltas),
+                                   sym.nonuniform_basis_functions(), wrt=sym.u)
 
 
 def _stack(values, shape) -> np.ndarray:
@@ -378,7 +387,7 @@ class CatmullRom:
         # so both are formed from the intervals divided by 2^g ~ max Delta (exact).
         g = exponent(float(delta.max()))
         ext_delta = _extended_intervals(np.ldexp(delta, -g), self.ends)
-        matrix, tangent, _ = _nonuniform_functions()
+        matrix, tangent = _nonuniform_functions()
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
             # M[j] = M(tau, Delta_{j-1}, Delta_j, Delta_{j+1}), shape (n_seg, 4, 4).
             entries = matrix(self.tau, *(ext_delta[k : k + n_seg] for k in range(3)))
@@ -506,7 +515,7 @@ class CatmullRom:
         if self._intervals is None:
             weights = codegen.catmull_rom_basis(u, self.tau)  # (m, 4)
         else:
-            basis = _nonuniform_functions()[2]
+            basis = _nonuniform_basis_function()
             d = self._ext_intervals
             weights = _stack(basis(u, self.tau, d[piece], d[piece + 1], d[piece + 2]), u.shape)
         out = sum(weights[:, k, None] * ext[piece + k] for k in range(4))

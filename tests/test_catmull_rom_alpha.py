@@ -392,3 +392,18 @@ def test_t_outside_non_uniform_range():
         cr(6.5)
     with pytest.raises(ValueError, match=r"t\[1\] = nan"):
         cr([1.0, np.nan])
+
+
+def test_a_curve_does_not_derive_the_basis_functions():
+    """Building and evaluating a curve with alpha > 0 needs M and the tangent rule only;
+    the basis functions (most of the SymPy work) are derived for evaluate_by_basis."""
+    from lecture_splines import catmull_rom as module
+
+    module._nonuniform_basis_function.cache_clear()
+    P = np.random.default_rng(3).normal(size=(6, 2))
+    cr = module.CatmullRom(P, 0.5, alpha=0.5)
+    t = np.linspace(0, cr.grid[-1], 57)
+    values = cr(t)
+    assert module._nonuniform_basis_function.cache_info().currsize == 0
+    np.testing.assert_allclose(cr.evaluate_by_basis(t), values, rtol=0, atol=1e-12)
+    assert module._nonuniform_basis_function.cache_info().currsize == 1
