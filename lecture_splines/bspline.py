@@ -69,6 +69,8 @@ try:  # the compiled one-pass collocation solve (setup.py; optional: without it,
     from . import _sorted_eval as _native
 except ImportError:  # pragma: no cover (no C compiler at install time)
     _native = None
+if not hasattr(_native, "collocation_solve"):  # (a build older than the source: make venv rebuilds it)
+    _native = None
 
 
 # --------------------------------------------------------------------------- checks

@@ -41,6 +41,8 @@ try:  # the compiled solves (setup.py; optional: without it, LAPACK)
     from . import _sorted_eval as _native
 except ImportError:  # pragma: no cover (no C compiler at install time)
     _native = None
+if not hasattr(_native, "spd_tridiagonal_solve"):  # (a build older than the source: make venv rebuilds it)
+    _native = None
 
 __all__ = [
     "NaturalCubicSpline",
