@@ -680,6 +680,67 @@ def test_blitted_image_equals_full_redraw(name, interactive):
     np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), blitted)
 
 
+@pytest.mark.parametrize("interactive", MODES)
+def test_view_change_redraws_only_the_upper_axes_with_the_full_draws_pixels(interactive, monkeypatch):
+    """A new degree refits the B-spline view: after the first time only the upper axes
+    is drawn again, on the cached rest of the figure (no full draw), and the canvas is
+    the full draw's pixel for pixel, at every degree; a full draw drops the cache."""
+    ui = bspline_interpolation_ui(interactive=interactive)
+    full = []
+    draw = ui.canvas.draw
+    monkeypatch.setattr(ui.canvas, "draw", lambda: (full.append(1), draw())[1])
+    slider = ui.controls["degree"]
+    views = set()
+    for step, degree in enumerate((5, 2, 4, 1, 3, 5)):
+        slider.value = degree
+        views.add((ui.ax.get_xlim(), ui.ax.get_ylim()))
+        assert ui._without_view is not None  # the partial path ran
+        image = np.asarray(ui.canvas.buffer_rgba()).copy()
+        if step % 2:  # (a full draw now and then: the cache is dropped and built again)
+            ui.update(full=True)
+            np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), image)
+            assert ui._without_view is None
+            full.clear()
+        else:
+            assert not full
+    assert len(views) >= 4  # the view did change with the degree
+    assert_fitted(ui)
+
+
+@pytest.mark.parametrize("interactive", MODES)
+def test_mouse_moves_are_coalesced_in_an_event_loop(interactive, monkeypatch):
+    """In the kernel's event loop, moves that arrive together are drawn once, at the
+    latest position; a release right after them draws the final state itself."""
+    import asyncio
+
+    ui = catmull_rom_ui(interactive=interactive)
+    updates = []
+    update = ui.update
+    monkeypatch.setattr(ui, "update", lambda **kw: (updates.append(ui.points[1].copy()), update(**kw))[1])
+    async def burst(release):
+        x, y = ui.ax.transData.transform(ui.points[1])
+        ui._on_press(MouseEvent("button_press_event", ui.canvas, x, y, button=1))
+        for k in range(1, 6):
+            ui._on_motion(MouseEvent("motion_notify_event", ui.canvas, x + 3 * k, y, button=1))
+        assert not updates  # nothing drawn yet: one redraw is scheduled
+        if release:
+            ui._on_release(MouseEvent("button_release_event", ui.canvas, x + 20, y, button=1))
+        await asyncio.sleep(0)
+        await asyncio.sleep(0)
+
+    start = ui.points[1]
+    asyncio.run(burst(release=False))
+    assert len(updates) == 1  # drawn once, at the latest position
+    np.testing.assert_array_equal(updates[0], ui.points[1])
+    assert updates[0][0] > start[0]
+    ui._on_release(MouseEvent("button_release_event", ui.canvas, *ui.ax.transData.transform(ui.points[1]), button=1))
+    updates.clear()
+    asyncio.run(burst(release=True))
+    assert len(updates) == 1  # the release's own update; the scheduled one is dropped
+    np.testing.assert_array_equal(updates[0], ui.points[1])
+    check_state(ui)
+
+
 def test_axes_limits_fixed_while_dragging():
     ui = catmull_rom_ui(interactive=False)
     lims = ui.ax.get_xlim(), ui.ax.get_ylim()

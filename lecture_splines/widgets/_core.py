@@ -16,7 +16,11 @@ Why it feels instant
       ``draw_idle``, which costs an extra browser -> kernel round trip.
     * A full draw happens only when something in the background changes (axes
       limits, legend); limits stay fixed while dragging, so the browser's
-      pixel -> data mapping stays valid.
+      pixel -> data mapping stays valid. When only the view of the main axes
+      changes, that axes alone is drawn again over a cached image of the rest.
+    * Mouse moves are coalesced: in the kernel's event loop a move only moves the
+      point and schedules one redraw, so moves that arrive while a frame is being
+      made are drawn together, never queued up behind each other.
 
 Interactive or static
     ``interactive=None`` (default) uses ipympl's ``Canvas`` when ipympl imports
@@ -149,6 +153,16 @@ def _interactive_canvas(fig):
     return canvas
 
 
+def _running_loop():
+    """The asyncio loop running in this thread (the kernel's, in a notebook), or None."""
+    import asyncio
+
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
 def _html_text(text: str) -> str:
     return html.escape(text, quote=False)
 
@@ -193,6 +207,9 @@ class PointEditor:
         self._dynamic = []  # animated artists, drawn by blitting
         self._curves = {}  # name -> (artist, shown() -> bool); hidden when invalid
         self._background = None
+        self._without_view = None  # (key, pixels): the figure without self.ax (see _redraw_view)
+        self._drawing_without = False
+        self._motion_pending = False  # a redraw for the latest mouse move is scheduled
         self._drag_index = None
         self._suspend = 0  # >0 while the toolkit itself sets control values
         self._handle = None  # static display handle
@@ -458,11 +475,12 @@ class PointEditor:
         the legend (after the artists' visibility is set, which it copies).
         """
         self._points_line.set_data(self._points[:, 0], self._points[:, 1])
+        view = False  # the view of self.ax changed (its axes must be drawn again)
         if self._background is None:
             self._set_view()
             full = legend = True
         elif rescale and self._out_of_view():
-            full = self._set_view() or full  # before computing: some topics use the view
+            view = self._set_view()  # before computing: some topics use the view
         try:
             with np.errstate(all="ignore"):
                 state = self._compute()
@@ -481,7 +499,10 @@ class PointEditor:
         if legend:
             self._legend()
         full = self._after_apply() or full or legend
-        self._redraw(full)
+        if view and not full:
+            self._redraw_view()
+        else:
+            self._redraw(full or view)
         self._update_geometry()
         self._message_widget.value = (
             "" if not self.message
@@ -587,11 +608,46 @@ class PointEditor:
 
     # ---------------------------------------------------------------- drawing
     def _on_draw(self, event):
-        if self.canvas.is_saving():  # savefig draws animated artists itself
+        if self.canvas.is_saving() or self._drawing_without:  # savefig draws animated artists itself
             return
+        self._without_view = None  # a full draw: whatever else changed, that image is stale
         self._background = self.canvas.copy_from_bbox(self.fig.bbox)
         for artist in self._dynamic:
             self.fig.draw_artist(artist)
+
+    def _static_key(self):
+        """Everything of the static image outside ``self.ax`` that an update can change:
+        the other axes' limits, positions and visibility, ``self.ax``'s position, the
+        legends. (Anything else that changes it asks for a full draw, which drops the
+        cached image.)"""
+        others = tuple((a.get_xlim(), a.get_ylim(), a.get_position().bounds, a.get_visible())
+                       for a in self.fig.axes if a is not self.ax)
+        return others, self.ax.get_position().bounds, tuple(map(id, self.fig.legends))
+
+    def _redraw_view(self):
+        """Only the view of ``self.ax`` changed (new limits): draw that axes again on the
+        cached image of the rest of the figure, instead of the whole figure (the other
+        panel and the legend are most of a full draw's text rendering). The result is
+        the full draw's, pixel for pixel (tested): ``self.ax`` overlaps nothing else,
+        so the order in which the parts are drawn does not matter."""
+        key = self._static_key()
+        if self._background is None or self._without_view is None or self._without_view[0] != key:
+            # the rest of the figure on its own, once (then each view change reuses it)
+            renderer = self.canvas.get_renderer()
+            visible = self.ax.get_visible()
+            self._drawing_without = True
+            try:
+                self.ax.set_visible(False)
+                renderer.clear()
+                self.fig.draw(renderer)
+            finally:
+                self.ax.set_visible(visible)
+                self._drawing_without = False
+            self._without_view = (key, self.canvas.copy_from_bbox(self.fig.bbox))
+        self.canvas.restore_region(self._without_view[1])
+        self.fig.draw_artist(self.ax)  # (its animated artists are left out, as in a full draw)
+        self._background = self.canvas.copy_from_bbox(self.fig.bbox)
+        self._redraw(False)
 
     def _redraw(self, full=False):
         if full or self._background is None:
@@ -663,9 +719,25 @@ class PointEditor:
         if self._drag_index is None or event.x is None:
             return
         self._move(self._drag_index, self._event_xy(event))
-        self.update(rescale=False)  # limits stay fixed while dragging
+        loop = _running_loop()
+        if loop is None:  # (no event loop: called directly, as in the tests)
+            self.update(rescale=False)  # limits stay fixed while dragging
+        elif not self._motion_pending:
+            # Coalesce: the point moves now, the figure is redrawn once the kernel has
+            # taken the moves already waiting (a slow frame must not queue up a backlog
+            # that the release then waits behind); one redraw shows the latest position.
+            self._motion_pending = True
+            loop.call_soon(self._flush_motion)
+
+    def _flush_motion(self):
+        if not self._motion_pending:
+            return
+        self._motion_pending = False
+        if self._drag_index is not None:  # (else the release has drawn the final state)
+            self.update(rescale=False)
 
     def _on_release(self, event):
+        self._motion_pending = False
         if self._drag_index is None:
             return
         i, self._drag_index = self._drag_index, None
