@@ -53,7 +53,9 @@ def _fixture_notebook():
         new_code_cell("draw_figure()", metadata={"jupyter": {"source_hidden": True}},
                       outputs=[new_output("display_data", data={"image/png": _png(), "text/plain": "<Figure>"})]),
         new_code_cell("# NBVAL_IGNORE_OUTPUT\nsolution = sp.solve(conditions)",
-                      metadata={"slideshow": {"slide_type": "fragment"}}),
+                      metadata={"slideshow": {"slide_type": "fragment"}, "tags": ["lesson-code"]}),
+        new_code_cell("show(solution)", metadata={},
+                      outputs=[new_output("stream", name="stdout", text="c0 = p1\n")]),
         new_code_cell("ui = catmull_rom_ui()\nui", metadata={"slideshow": {"slide_type": "slide"}},
                       outputs=[controls, canvas, controls]),
         new_code_cell("   ", metadata={}),
@@ -82,8 +84,10 @@ def test_prepare_follows_the_metadata_table():
     assert "image/png" in by_source["draw_figure()"].outputs[0]["data"]
     lesson = by_source["solution = sp.solve(conditions)"]  # the lesson: shown, without nbval's comment
     assert not _hidden(lesson)
+    assert _hidden(by_source["show(solution)"])  # not lesson-code: code hidden, output shown
+    assert by_source["show(solution)"].outputs[0]["text"] == "c0 = p1\n"
     demo = by_source["ui = catmull_rom_ui()"]
-    assert not _hidden(demo)
+    assert _hidden(demo)  # a demo's code is not the lesson
     # the demo: its static figure only, no live controls, no widget view, no HTML wrapper
     assert [sorted(o["data"]) for o in demo.outputs] == [["image/png"]]
 

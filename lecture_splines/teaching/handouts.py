@@ -10,9 +10,10 @@ What a handout shows follows the cell metadata of CONTRIBUTING.md ("Notebook
 conventions"):
 
 - every markdown cell except speaker notes (``slideshow.slide_type == "notes"``);
-- a code cell's source only when it is the lesson: not when it is collapsed
-  (``jupyter.source_hidden``) or set-up code for a reader (``slide_type == "skip"``);
-  its outputs always;
+- a code cell's source only when it is the lesson (the cell tag ``lesson-code``, a few
+  per notebook; such a cell is never collapsed): every other code cell (collapsed with
+  ``jupyter.source_hidden``, or set-up code for a reader, ``slide_type == "skip"``) shows
+  its outputs only;
 - a demo's static figure (the stored ``image/png`` of the ipympl canvas) instead of
   live controls: widget views and the text reprs of widgets (``VBox(children=...``)
   are dropped.
@@ -74,6 +75,13 @@ def source_hidden(cell) -> bool:
     return bool((cell.get("metadata", {}).get("jupyter") or {}).get("source_hidden"))
 
 
+LESSON_CODE = "lesson-code"  # the cell tag of code that is the lesson
+
+
+def is_lesson_code(cell) -> bool:
+    return cell.get("cell_type") == "code" and LESSON_CODE in (cell.get("metadata", {}).get("tags") or [])
+
+
 def is_widget_repr(output) -> bool:
     """A display of a widget whose only static content is its text repr."""
     data = output.get("data") or {}
@@ -115,7 +123,7 @@ def prepare(nb):
                 continue
             cell.outputs = _handout_outputs(cell.get("outputs", []))
             cell.source = _NBVAL_COMMENT.sub("", cell.source)
-            if source_hidden(cell) or kind == "skip":
+            if not is_lesson_code(cell):
                 cell.metadata.setdefault("transient", {})["remove_source"] = True
                 if not cell.outputs:
                     continue
