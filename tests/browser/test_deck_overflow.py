@@ -66,7 +66,7 @@ _OVERFLOW_JS = "(tol) => { const PANEL = '" + lab.PANEL + r"""';
     let worst = null;
     for (const e of [cell, ...cell.querySelectorAll('*')]) {
       const r = e.getBoundingClientRect();
-      if (r.width < 1 || r.height < 1) continue;
+      if (r.width < 1 || r.height < 1 || e.closest('mjx-assistive-mml')) continue;  // MathJax's hidden MathML
       const st = getComputedStyle(e);
       if (st.visibility === 'hidden' || st.position === 'fixed') continue;
       let why = null;
