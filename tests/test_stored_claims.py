@@ -34,6 +34,8 @@ EXPECTED_FALSE = {
         (1, "equally spaced knots violate the Schoenberg-Whitney condition at k = 1"),
     ("05_lecture_formula_checks.ipynb", "9e9a4b48"):
         (6, "the summary: the six printed formulas of the slides that are wrong"),
+    ("05_lecture_formula_checks.ipynb", "05-all-checks"):
+        (6, "the full table for readers: the same six wrong formulas among all checks"),
     ("05_lecture_formula_checks.ipynb", "58e5ee1f"):
         (1, "the printed Catmull-Rom system does not imply the printed coefficients"),
     ("05_lecture_formula_checks.ipynb", "8b24318a"):
