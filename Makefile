@@ -16,7 +16,7 @@ export UV_COMPILE_BYTECODE := 1
 
 NBVAL_FLAGS := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: lab lab-pl test test-fast notebooks catalog handouts bench exercises assignments grade venv clean
+.PHONY: lab lab-pl test test-fast notebooks catalog handouts notes bench exercises assignments grade venv clean
 
 venv: $(STAMP)
 
@@ -95,6 +95,11 @@ catalog: $(STAMP)
 # (headless Chromium prints nbconvert's HTML; MathJax from jupyter-server-mathjax).
 handouts: $(STAMP)
 	$(BIN)/python -m lecture_splines.teaching.handouts --out handouts
+
+# The lecturer's speaker notes: notes/NN_name.pdf (English) and notes/pl/ (Polish), per
+# slide of each deck 01-06 its title, a thumbnail of it and its notes (headless Chromium).
+notes: $(STAMP)
+	$(BIN)/python -m lecture_splines.teaching.notes --out notes
 
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks

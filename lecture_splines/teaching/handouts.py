@@ -244,6 +244,24 @@ def print_pdf(browser, html_path: Path, pdf_path: Path, label: str) -> None:
     """Print ``html_path`` to ``pdf_path`` once MathJax has typeset every formula.
 
     ``label`` (the notebook's file name) is printed in the footer with the page number."""
+    page = typeset_page(browser, html_path)
+    try:
+        footer = (
+            '<div style="font-size:8pt;width:100%;padding:0 14mm;display:flex;'
+            'justify-content:space-between;color:#555">'
+            f"<span>{_escape(label)}</span>"
+            '<span><span class="pageNumber"></span> / <span class="totalPages"></span></span></div>'
+        )
+        page.pdf(path=str(pdf_path), format="A4", print_background=True,
+                 display_header_footer=True, header_template="<span></span>",
+                 footer_template=footer, prefer_css_page_size=True)
+    finally:
+        page.close()
+
+
+def typeset_page(browser, html_path: Path, viewport: dict | None = None):
+    """A new page showing ``html_path`` (local files only) once MathJax has typeset every
+    formula; the caller closes it. A TeX error or a non-local request is an error."""
     roots = {"/page/": html_path.parent.resolve(), "/mathjax/": mathjax_dir().resolve()}
     refused: list[str] = []
 
@@ -259,7 +277,7 @@ def print_pdf(browser, html_path: Path, pdf_path: Path, label: str) -> None:
         refused.append(r.request.url)
         return r.abort()
 
-    page = browser.new_page()
+    page = browser.new_page(viewport=viewport) if viewport else browser.new_page()
     try:
         page.route("**/*", route)
         page.goto(f"{ORIGIN}/page/{html_path.name}", wait_until="load")
@@ -279,17 +297,10 @@ def print_pdf(browser, html_path: Path, pdf_path: Path, label: str) -> None:
             raise RuntimeError(f"{html_path.name}: MathJax could not typeset: {errors[:5]}")
         if refused:
             raise RuntimeError(f"{html_path.name}: the page asked for non-local resources: {refused[:5]}")
-        footer = (
-            '<div style="font-size:8pt;width:100%;padding:0 14mm;display:flex;'
-            'justify-content:space-between;color:#555">'
-            f"<span>{_escape(label)}</span>"
-            '<span><span class="pageNumber"></span> / <span class="totalPages"></span></span></div>'
-        )
-        page.pdf(path=str(pdf_path), format="A4", print_background=True,
-                 display_header_footer=True, header_template="<span></span>",
-                 footer_template=footer, prefer_css_page_size=True)
-    finally:
+    except BaseException:
         page.close()
+        raise
+    return page
 
 
 def _escape(text: str) -> str:
