@@ -64,17 +64,22 @@ _OVERFLOW_JS = "(tol) => { const PANEL = '" + lab.PANEL + r"""';
     if (!cell.classList.contains('jp-deck-mod-onscreen') || !cell.classList.contains('jp-deck-mod-visible')) return;
     if (getComputedStyle(cell).visibility === 'hidden' || getComputedStyle(cell).display === 'none') return;
     let worst = null;
+    // Rectangles and scroll sizes are cheap once laid out; styles are read only for the
+    // few elements that look out of bounds.
     for (const e of [cell, ...cell.querySelectorAll('*')]) {
       const r = e.getBoundingClientRect();
-      if (r.width < 1 || r.height < 1 || e.closest('mjx-assistive-mml')) continue;  // MathJax's hidden MathML
+      if (r.width < 1 || r.height < 1) continue;
+      const out = r.bottom > H + tol || r.right > W + tol || r.top < -tol;
+      const scrolls = e.scrollWidth > e.clientWidth + tol || e.scrollHeight > e.clientHeight + tol;
+      if (!out && !(scrolls && e.clientHeight > 0)) continue;
+      if (e.closest('mjx-assistive-mml')) continue;  // MathJax's hidden MathML for screen readers
       const st = getComputedStyle(e);
       if (st.visibility === 'hidden' || st.position === 'fixed') continue;
       let why = null;
       if (r.bottom > H + tol) why = `bottom at ${Math.round(r.bottom)} px > ${H}`;
       else if (r.right > W + tol) why = `right edge at ${Math.round(r.right)} px > ${W}`;
       else if (r.top < -tol) why = `top at ${Math.round(r.top)} px (scrolled away)`;
-      else if (/(auto|scroll)/.test(st.overflowX + st.overflowY) && e.clientHeight > 0
-               && (e.scrollWidth > e.clientWidth + tol || e.scrollHeight > e.clientHeight + tol))
+      else if (/(auto|scroll)/.test(st.overflowX + st.overflowY))
         why = `needs scrolling (${e.scrollWidth}x${e.scrollHeight} in ${e.clientWidth}x${e.clientHeight})`;
       if (why) { worst = {cell: i, what: `${name(e)}: ${why}`}; if (e !== cell) break; }
     }
