@@ -16,7 +16,7 @@ export UV_COMPILE_BYTECODE := 1
 
 NBVAL_FLAGS := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: help site lab lab-pl lab-lecturer test test-fast notebooks catalog handouts bench exercises assignments grade venv clean
+.PHONY: help site lab lab-pl lab-lecturer test test-fast notebooks catalog handouts notes bench exercises assignments grade venv clean
 
 help: ## this list of targets
 	@echo "make TARGET  (the first run of lab/test creates .venv; see README.md)"
@@ -136,6 +136,11 @@ catalog: $(TEACH_STAMP) ## update the Polish message catalogs from the English s
 # (headless Chromium prints nbconvert's HTML; MathJax from jupyter-server-mathjax).
 handouts: $(TEACH_STAMP) ## the PDF handouts of notebooks 01-06, both languages, into handouts/
 	$(BIN)/python -m lecture_splines.teaching.handouts --out handouts
+
+# The lecturer's speaker notes: notes/NN_name.pdf (English) and notes/pl/ (Polish), per
+# slide of each deck 01-06 its title, a thumbnail of it and its notes (headless Chromium).
+notes: $(TEACH_STAMP) ## the speaker-notes PDF of each deck 01-06, both languages, into notes/
+	$(BIN)/python -m lecture_splines.teaching.notes --out notes
 
 bench: $(STAMP) ## the speed ratios against the peers (benchmarks/), with their targets
 	$(BIN)/python -m benchmarks

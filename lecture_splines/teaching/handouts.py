@@ -10,9 +10,10 @@ What a handout shows follows the cell metadata of CONTRIBUTING.md ("Notebook
 conventions"):
 
 - every markdown cell except speaker notes (``slideshow.slide_type == "notes"``);
-- a code cell's source only when it is the lesson: not when it is collapsed
-  (``jupyter.source_hidden``) or set-up code for a reader (``slide_type == "skip"``);
-  its outputs always;
+- a code cell's source only when it is the lesson (the cell tag ``lesson-code``, a few
+  per notebook; such a cell is never collapsed): every other code cell (collapsed with
+  ``jupyter.source_hidden``, or set-up code for a reader, ``slide_type == "skip"``) shows
+  its outputs only;
 - a demo's static figure (the stored ``image/png`` of the ipympl canvas) instead of
   live controls: widget views and the text reprs of widgets (``VBox(children=...``)
   are dropped.
@@ -74,6 +75,13 @@ def source_hidden(cell) -> bool:
     return bool((cell.get("metadata", {}).get("jupyter") or {}).get("source_hidden"))
 
 
+LESSON_CODE = "lesson-code"  # the cell tag of code that is the lesson
+
+
+def is_lesson_code(cell) -> bool:
+    return cell.get("cell_type") == "code" and LESSON_CODE in (cell.get("metadata", {}).get("tags") or [])
+
+
 def is_widget_repr(output) -> bool:
     """A display of a widget whose only static content is its text repr."""
     data = output.get("data") or {}
@@ -115,7 +123,7 @@ def prepare(nb):
                 continue
             cell.outputs = _handout_outputs(cell.get("outputs", []))
             cell.source = _NBVAL_COMMENT.sub("", cell.source)
-            if source_hidden(cell) or kind == "skip":
+            if not is_lesson_code(cell):
                 cell.metadata.setdefault("transient", {})["remove_source"] = True
                 if not cell.outputs:
                     continue
@@ -236,6 +244,24 @@ def print_pdf(browser, html_path: Path, pdf_path: Path, label: str) -> None:
     """Print ``html_path`` to ``pdf_path`` once MathJax has typeset every formula.
 
     ``label`` (the notebook's file name) is printed in the footer with the page number."""
+    page = typeset_page(browser, html_path)
+    try:
+        footer = (
+            '<div style="font-size:8pt;width:100%;padding:0 14mm;display:flex;'
+            'justify-content:space-between;color:#555">'
+            f"<span>{_escape(label)}</span>"
+            '<span><span class="pageNumber"></span> / <span class="totalPages"></span></span></div>'
+        )
+        page.pdf(path=str(pdf_path), format="A4", print_background=True,
+                 display_header_footer=True, header_template="<span></span>",
+                 footer_template=footer, prefer_css_page_size=True)
+    finally:
+        page.close()
+
+
+def typeset_page(browser, html_path: Path, viewport: dict | None = None):
+    """A new page showing ``html_path`` (local files only) once MathJax has typeset every
+    formula; the caller closes it. A TeX error or a non-local request is an error."""
     roots = {"/page/": html_path.parent.resolve(), "/mathjax/": mathjax_dir().resolve()}
     refused: list[str] = []
 
@@ -251,7 +277,7 @@ def print_pdf(browser, html_path: Path, pdf_path: Path, label: str) -> None:
         refused.append(r.request.url)
         return r.abort()
 
-    page = browser.new_page()
+    page = browser.new_page(viewport=viewport) if viewport else browser.new_page()
     try:
         page.route("**/*", route)
         page.goto(f"{ORIGIN}/page/{html_path.name}", wait_until="load")
@@ -271,17 +297,10 @@ def print_pdf(browser, html_path: Path, pdf_path: Path, label: str) -> None:
             raise RuntimeError(f"{html_path.name}: MathJax could not typeset: {errors[:5]}")
         if refused:
             raise RuntimeError(f"{html_path.name}: the page asked for non-local resources: {refused[:5]}")
-        footer = (
-            '<div style="font-size:8pt;width:100%;padding:0 14mm;display:flex;'
-            'justify-content:space-between;color:#555">'
-            f"<span>{_escape(label)}</span>"
-            '<span><span class="pageNumber"></span> / <span class="totalPages"></span></span></div>'
-        )
-        page.pdf(path=str(pdf_path), format="A4", print_background=True,
-                 display_header_footer=True, header_template="<span></span>",
-                 footer_template=footer, prefer_css_page_size=True)
-    finally:
+    except BaseException:
         page.close()
+        raise
+    return page
 
 
 def _escape(text: str) -> str:
