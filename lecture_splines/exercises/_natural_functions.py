@@ -60,7 +60,7 @@ def _as_vector(kind_value, n: int, what: str):
     except (TypeError, ValueError):
         return None, _("it returned {type} on {what}, not a list of numbers").format(
             type=type(value).__name__, what=what)
-    if got.size != n:
+    if n is not None and got.size != n:
         return None, _("it returned {got} numbers on {what}; {n} are expected").format(
             got=got.size, what=what, n=n)
     if not np.all(np.isfinite(got)):
@@ -69,18 +69,28 @@ def _as_vector(kind_value, n: int, what: str):
 
 
 def _first_wrong(fn, cases, hints):
-    """cases: [(what, args, want)]; (ok, message): the first kind of input it gets wrong,
-    with the first hint whose test fits (got, want)."""
+    """cases: [(what, args, want)] or [(what, args, want, alternatives)] with
+    alternatives [(what a typical mistake gives, hint)]; (ok, message): the first kind of
+    input it gets wrong, with the hint of the mistake it matches, else the first hint
+    whose test fits (got, want)."""
     try:
-        results = call_each(fn, [args for _w, args, _want in cases])
+        results = call_each(fn, [case[1] for case in cases])
     except NotWritten as exc:
         return CheckResult(False, str(exc), status="unanswered")
-    for (what, _args, want), result in zip(cases, results):
-        got, problem = _as_vector(result, np.size(want), _(what))
+    for case, result in zip(cases, results):
+        what, want = case[0], case[2]
+        got, problem = _as_vector(result, None, _(what))
         if problem is not None:
             return False, problem
         want = np.asarray(want, dtype=float).reshape(-1)
-        if not _close(got, want):
+        if got.size != want.size or not _close(got, want):
+            for other, hint in (case[3] if len(case) > 3 else ()):
+                other = np.asarray(other, dtype=float).reshape(-1)
+                if other.size == got.size and _close(got, other):
+                    return False, _("wrong on {what}: {hint}").format(what=_(what), hint=_(hint))
+            if got.size != want.size:
+                return False, _("it returned {got} numbers on {what}; {n} are expected").format(
+                    got=got.size, what=_(what), n=want.size)
             for test, hint in hints:
                 if test(got, want):
                     return False, _("wrong on {what}: {hint}").format(what=_(what), hint=_(hint))

@@ -25,11 +25,18 @@ natural cubic spline (notebook 01)     natural_condition_count, natural_tridiago
                                        natural_evaluate
 Catmull-Rom (notebook 02)              catmull_rom_c2, catmull_rom_c3,
                                        catmull_rom_matrix, catmull_rom_basis_values,
-                                       catmull_rom_point
+                                       catmull_rom_point; the student's own functions:
+                                       catmull_rom_coefficients_function,
+                                       catmull_rom_tangent_function,
+                                       catmull_rom_curve_function
 global B-spline interpolation (03)     chord_parameters, averaged_knots,
-                                       collocation_row, control_points
+                                       collocation_row, control_points; the student's
+                                       own functions: find_span_function,
+                                       bspline_basis_function, averaged_knots_function
 PIA (notebook 04)                      pia_step, pia_rate, pia_iterations,
-                                       pia_optimal_weight
+                                       pia_optimal_weight; the student's own functions:
+                                       pia_residuals_function, pia_step_function,
+                                       pia_steps_function
 =====================================  ===============================================
 """
 from ._core import NO_ANSWER  # noqa: F401  (the setup cell's `answer`)
@@ -39,6 +46,21 @@ from ._catmull_rom import (  # noqa: F401
     catmull_rom_c3,
     catmull_rom_matrix,
     catmull_rom_point,
+)
+from ._catmull_rom_functions import (  # noqa: F401
+    catmull_rom_coefficients_function,
+    catmull_rom_curve_function,
+    catmull_rom_tangent_function,
+)
+from ._bspline_functions import (  # noqa: F401
+    averaged_knots_function,
+    bspline_basis_function,
+    find_span_function,
+)
+from ._pia_functions import (  # noqa: F401
+    pia_residuals_function,
+    pia_step_function,
+    pia_steps_function,
 )
 from ._natural_functions import (  # noqa: F401
     natural_c_function,
