@@ -86,10 +86,12 @@ def find_span_function(answer):
             mistakes += [(last_copy, N_("at u = 1 no half-open span [U_s, U_{s+1}) holds u; "
                                         "the lecture takes the last nonempty span, s = n")),
                          (first_copy, N_("at u = 1 take the last nonempty span, s = n"))]
-        elif first_copy != s:
-            mistakes.append((first_copy, N_("at a knot, u belongs to the span that starts "
-                                            "there (U_s <= u < U_{s+1}); at a repeated knot "
-                                            "that is after its last copy")))
+        elif u in U:
+            mistakes += [(first_copy - 1, N_("at a knot, u belongs to the span that starts "
+                                             "there (U_s <= u < U_{s+1}), not to the one that "
+                                             "ends there")),
+                         (first_copy, N_("that span is empty (U_s = U_{s+1}); at a repeated "
+                                         "knot, u belongs to the span after its last copy"))]
         mistakes += [(s - 1, N_("one span too far left: U_s <= u < U_{s+1}")),
                      (s + 1, N_("one span too far right: U_s <= u < U_{s+1}"))]
         cases.append((what, [U.tolist(), p, u], [s], mistakes))
