@@ -182,7 +182,7 @@ def test_pia_mistakes(solved):
     _fails(check.pia_residuals_function(lambda N, Q, P: residuals(N, Q, P) ** 2),
            "the start P = Q", "square root")
     _fails(check.pia_residuals_function(lambda N, Q, P: np.sqrt(np.sum((Q - P) ** 2, axis=1))),
-           "row k of N P")
+           "row j of N P")
     _fails(check.pia_step_function(lambda N, Q, P, w: P + (Q - N @ P)),
            "a weight ω other than 1", "multiplied by the weight ω")
     _fails(check.pia_step_function(lambda N, Q, P, w: P - w * (Q - N @ P)), "ω = 1 from the start",

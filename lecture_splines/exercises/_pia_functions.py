@@ -40,7 +40,7 @@ def _distances(D) -> np.ndarray:
 @checker(N_("PIA, task 8: the residuals"))
 @_paused_body
 def pia_residuals_function(answer):
-    """Check ``residuals(N, Q, P)``: |Q_k - C(u_k)| for every k, C(u_k) = row k of N P."""
+    """Check ``residuals(N, Q, P)``: |Q_j - C(u_j)| for every j, C(u_j) = row j of N P."""
     rng = _rng()
     groups = []
     N, Q = _problem(rng)
@@ -57,13 +57,13 @@ def pia_residuals_function(answer):
     for what, N, Q, P in groups:
         D = Q - N @ P
         want = _distances(D)
-        mistakes = [(np.sum(D**2, axis=1), N_("the residual is the distance |Q_k - C(u_k)|, "
+        mistakes = [(np.sum(D**2, axis=1), N_("the residual is the distance |Q_j - C(u_j)|, "
                                                "the square root of the sum of squares")),
                     (np.max(np.abs(D), axis=1), N_("the residual is the distance "
-                                                   "|Q_k - C(u_k)|, not the largest "
+                                                   "|Q_j - C(u_j)|, not the largest "
                                                    "coordinate difference")),
-                    (_distances(Q - P), N_("the curve point at u_k is row k of N P, not the "
-                                           "control point P_k")),
+                    (_distances(Q - P), N_("the curve point at u_j is row j of N P, not the "
+                                           "control point P_j")),
                     (np.abs(D).reshape(-1), N_("return one distance per data point"))]
         cases.append((what, [N.tolist(), Q.tolist(), P.tolist()], want, mistakes))
     return _first_wrong(answer, cases, [])
@@ -114,7 +114,7 @@ def _coordinate(D):
 @checker(N_("PIA, task 10: the number of steps"))
 @_paused_body
 def pia_steps_function(answer):
-    """Check ``pia_steps(N, Q, omega, tol)``: the first k with max_k |Q_k - C(u_k)| <= tol."""
+    """Check ``pia_steps(N, Q, omega, tol)``: the first k with max_k |Q_j - C(u_j)| <= tol."""
     rng = _rng()
     groups = []
     N, Q = _problem(rng)
@@ -138,7 +138,7 @@ def pia_steps_function(answer):
         mistakes = []
         if other != k:
             mistakes.append(([other], N_("the residual of a point is its distance "
-                                         "|Q_k - C(u_k)|, not its largest coordinate")))
+                                         "|Q_j - C(u_j)|, not its largest coordinate")))
         mistakes += [([k + 1], N_("one step too many: k = 0 when P^0 = Q already meets the "
                                   "tolerance, and stop at the first P^k that does")),
                      ([k - 1], N_("one step too few: count the steps from P^0 = Q to the first "
