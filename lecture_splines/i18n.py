@@ -128,6 +128,27 @@ def grouped(number: int) -> str:
     return text if _current == "en" else text.replace(",", "\u00a0")
 
 
+class Number(float):
+    """A number for a message: formatted (``{x:g}``, ``{x:.4f}``) with the current
+    language's decimal sign, a comma in Polish (``0,5``), a point in English.
+
+    >>> set_language("pl"), "{x:.3f}".format(x=Number(0.5)), set_language("en"), str(Number(0.5))
+    ('pl', '0,500', 'en', '0.5')
+    """
+
+    def __format__(self, spec: str) -> str:
+        text = float.__format__(self, spec or "g")
+        return text if _current == "en" else text.replace(".", ",")
+
+    def __str__(self) -> str:
+        return self.__format__("g")
+
+
+def number(value, spec: str = "g") -> str:
+    """``format(value, spec)`` with the current language's decimal sign (:class:`Number`)."""
+    return format(Number(value), spec)
+
+
 def N_(message: str) -> str:
     """Mark ``message`` for the catalogue without translating it now (module-level
     tables); translate it with :func:`gettext` where it is shown."""

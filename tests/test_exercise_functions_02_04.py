@@ -240,3 +240,20 @@ def test_in_the_grading_sandbox(solved):
     slow = "def pia_steps(*a):\n    while True:\n        pass\n"
     _fails(check.pia_steps_function(FunctionAnswer("pia_steps", slow, lane=41)),
            "ran longer than 2 s")
+
+
+def test_polish_feedback_writes_numbers_with_the_decimal_comma():
+    from lecture_splines import CatmullRom, set_language
+
+    pts = [[0, 0], [1, 2], [3, 3], [4, 1], [6, 2]]
+    right = CatmullRom(np.array(pts, float), 0.35)(np.array([1.25]))[0].tolist()
+    try:
+        set_language("pl")
+        ok = check.catmull_rom_point(right, points=pts, tau=0.35, t=1.25)
+        wrong = check.catmull_rom_point([0, 0], points=pts, tau=0.35, t=1.25)
+    finally:
+        set_language("en")
+    assert ok and "p(1,25)" in ok.message and "0,35" in ok.message
+    assert not wrong and "u = 0,25" in wrong.message
+    en = check.catmull_rom_point(right, points=pts, tau=0.35, t=1.25)
+    assert "p(1.25)" in en.message and "0.35" in en.message

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import bspline as bs
-from ..i18n import N_, ngettext
+from ..i18n import N_, Number, ngettext
 from ..i18n import gettext as _
 from ._core import DIGITS, checker, join_names, like, precision, significant, task_data, to_array
 
@@ -176,20 +176,20 @@ def collocation_row(answer, points=BSPLINE_POINTS, k=1, degree=3):
     uniform = bs.parameters(Q, "uniform")[k]
     if like(values, bs.collocation_matrix([uniform], U, degree, format="dense")[0]):
         return False, _("you evaluated at the uniform parameter u = {uniform:g}; this task "
-                        "uses the chord-length parameters of task 1.").format(uniform=uniform)
+                        "uses the chord-length parameters of task 1.").format(uniform=Number(uniform))
     if np.allclose(values, 0) and np.isclose(u[k], U[-1]):
         return False, _("a row of zeros: at u_{k} = {value:g} = U_m, the last knot, every "
                         "half-open interval [U_j, U_(j+1)) of the Cox-de Boor recursion misses "
                         "u, so all N_{{i,0}} are 0. The curve still has a point there: use the "
                         "last nonempty span (NURBS Book A2.1 FindSpan returns it for u = U_m), "
-                        "or take the limit u -> 1 from the left.").format(k=k, value=u[k])
+                        "or take the limit u -> 1 from the left.").format(k=k, value=Number(u[k]))
     if np.allclose(values, 0):
         return False, _("a row of zeros: some N_{i,0} must be 1 at u_k (the one whose "
                         "interval [U_i, U_(i+1)) holds u_k); find that span first.")
     if abs(values.sum() - 1) > 5e-3:
         return False, _("your row adds up to {total:.6g}; B-spline basis functions form "
                         "a partition of unity, so every row adds up to 1.").format(
-                            total=values.sum())
+                            total=Number(values.sum()))
     if np.any(values < -1e-12):
         return False, _("B-spline basis functions are never negative on their knot range.")
     if np.count_nonzero(np.abs(values) > 1e-12) > degree + 1:

@@ -13,7 +13,7 @@ import numpy as np
 import sympy as sp
 
 from ..symbolic import catmull_rom as cr
-from ..i18n import N_, ngettext
+from ..i18n import N_, ngettext, number
 from ..i18n import gettext as _
 from ._parse import NotAnAnswer, parse_answer
 from ._core import (DIGITS, AnswerError, checker, close, join_names, like, precision, same,
@@ -156,7 +156,7 @@ def _with_tension(k: int, answer, tau):
     expr = to_expr(answer, names, ALIASES, what)
     if expr.has(cr.tau):
         raise AnswerError(_("put your tension tau = {tau} in: the weights of c{k} are "
-                            "numbers").format(tau=f"{float(tau):g}", k=k))
+                            "numbers").format(tau=number(tau), k=k))
     expr = sp.expand(expr.subs({cr.c[j]: derived[cr.c[j]] for j in range(k)}))
     weights = _weights(expr, what)
     correct = _weights(derived[cr.c[k]], "c")
@@ -167,7 +167,7 @@ def _with_tension(k: int, answer, tau):
                         "contain exactly one of the four points.").format(name=f"c{k}")
     if significant(vals, want, DIGITS):
         return True, _("c{k} agrees with the derivation from the four conditions of the "
-                       "segment, at tau = {tau}.").format(k=k, tau=f"{float(tau):g}")
+                       "segment, at tau = {tau}.").format(k=k, tau=number(tau))
     if (near := precision(vals, want, DIGITS)) is not None:
         return near
     if like(vals, -want):
@@ -180,7 +180,7 @@ def _with_tension(k: int, answer, tau):
     half = _weights(at_half[cr.c[k]], "c")
     if like(vals, np.array([float(half[p]) for p in cr.points])):
         return False, _("these are the weights for tau = 1/2; this task has tau = "
-                        "{tau}.").format(tau=f"{float(tau):g}")
+                        "{tau}.").format(tau=number(tau))
     wrong = [p.name for p, v, w in zip(cr.points, vals, want) if not significant(v, w, DIGITS)]
     return False, ngettext("the weight of {points} is off; solve the four conditions with "
                            "your tau and read off the weight of each point.",
@@ -332,7 +332,7 @@ def catmull_rom_basis_values(answer, u=0.5, tau=0.5):
     values = to_array(answer, (4,), _("your [b1, b2, b3, b4]"))
     if significant(values, correct, DIGITS):
         return True, _("b1..b4 at u = {u}, tau = {tau} agree with "
-                       "the basis functions of the lecture.").format(u=f"{u:g}", tau=f"{tau:g}")
+                       "the basis functions of the lecture.").format(u=number(u), tau=number(tau))
     if (near := precision(values, correct, DIGITS)) is not None:
         return near
     if like(values[::-1], correct) and not close(correct[::-1], correct):
@@ -341,14 +341,14 @@ def catmull_rom_basis_values(answer, u=0.5, tau=0.5):
     for other, vals in others.items():
         if like(values, vals):
             return False, _("these are the values for tau = {other}; this task has tau = "
-                            "{tau}.").format(other=f"{other:g}", tau=f"{tau:g}")
+                            "{tau}.").format(other=number(other), tau=number(tau))
     total = values.sum()
     hint = _("evaluate M(tau)^T [1, u, u^2, u^3]^T at u = {u} and tau = {tau} "
-             "(b_j is column j of M, read as a polynomial in u)").format(u=f"{u:g}", tau=f"{tau:g}")
+             "(b_j is column j of M, read as a polynomial in u)").format(u=number(u), tau=number(tau))
     if abs(total - 1) > 5e-3:
         return False, _("your four weights add up to {total}, but they must add up to 1 "
                         "(a point of the curve is an affine combination of the points); "
-                        "{hint}.").format(total=f"{total:.6g}", hint=hint)
+                        "{hint}.").format(total=number(total, ".6g"), hint=hint)
     wrong = [f"b{j + 1}" for j in range(4) if not significant(values[j], correct[j], DIGITS)]
     return False, ngettext("{names} is off; {hint}.", "{names} are off; {hint}.",
                            len(wrong)).format(names=join_names(wrong), hint=hint)
@@ -367,7 +367,7 @@ def catmull_rom_point(answer, points=CR_POINTS, tau=0.5, t=1.5):
     value = to_array(answer, (P.shape[1],), _("your point"))
     if significant(value, correct, DIGITS):
         return True, _("this is the point p({t}) of the Catmull-Rom curve with tension tau = {tau}.").format(
-            t=f"{t:g}", tau=f"{tau:g}")
+            t=number(t), tau=number(tau))
     j = int(min(np.floor(t), curve.n_segments - 1))
     if (near := precision(value, correct, DIGITS)) is not None:
         return near
@@ -380,4 +380,4 @@ def catmull_rom_point(answer, points=CR_POINTS, tau=0.5, t=1.5):
                             "p_{next} is the one with p_{{i-1}} = p_{j} and p_i = "
                             "p_{next}.").format(j=j, next=j + 1)
     return False, _("not the curve point: with p_{{i-2}}..p_{{i+1}} the four points around the "
-                    "segment, compute sum_j b_j p_j with the b_j at u = {u}.").format(u=f"{t - j:g}")
+                    "segment, compute sum_j b_j p_j with the b_j at u = {u}.").format(u=number(t - j))

@@ -21,7 +21,7 @@ from fractions import Fraction
 import numpy as np
 import sympy as sp
 
-from ..i18n import N_, get_language, ngettext
+from ..i18n import N_, get_language, ngettext, number
 from ..i18n import gettext as _
 from ._parse import NotAnAnswer, bound_sympy, parse_answer
 
@@ -254,7 +254,7 @@ def checker(task: str):
                 return CheckResult(
                     False,
                     _("not an answer: checking it took longer than {seconds} s; write it "
-                      "as a short formula or plain numbers").format(seconds=f"{TIME_LIMIT:g}"),
+                      "as a short formula or plain numbers").format(seconds=number(TIME_LIMIT)),
                     task,
                     "unreadable",
                 )

@@ -14,7 +14,7 @@ import numpy as np
 import sympy as sp
 
 from ..symbolic import natural as nat
-from ..i18n import N_, ngettext
+from ..i18n import N_, Number, ngettext, number
 from ..i18n import gettext as _
 from ._core import (DIGITS, AnswerError, checker, join_names, like, precision, same,
                     significant, task_data, to_array, to_expr)
@@ -152,7 +152,7 @@ def _numeric_row(parts, correct, h) -> tuple[bool, str]:
     if symbols:
         raise AnswerError(_("put your numbers in: with h_{{i-1}} = {h0:g} and h_i = {h1:g} and "
                             "your y's the row has number entries (your row contains "
-                            "{names})").format(h0=h[0], h1=h[1], names=", ".join(
+                            "{names})").format(h0=Number(h[0]), h1=Number(h[1]), names=", ".join(
                                 sorted(s.name for s in symbols))))
     vals = np.array([float(p) for p in parts])
     want = np.array([float(q) for q in correct])
@@ -324,7 +324,7 @@ def natural_c_values(answer, x=NATURAL_X, y=NATURAL_Y):
 
 
 def _steps(xs) -> str:
-    return ", ".join(f"{h:g}" for h in np.diff(xs))
+    return ", ".join(number(h) for h in np.diff(xs))
 
 
 @checker(N_("natural spline, task 4: the coefficient table"))

@@ -13,7 +13,7 @@ import numpy as np
 
 from .. import bspline as bs
 from .. import pia
-from ..i18n import N_
+from ..i18n import N_, Number
 from ..i18n import gettext as _
 from ._core import DIGITS, checker, like, precision, significant, task_data, to_array
 
@@ -130,16 +130,16 @@ def pia_iterations(answer, points=PIA_POINTS, degree=3, factor=1e-6):
     value = int(value)
     if value == k:
         return True, _("rho^k <= {factor:g} needs k = log({factor:g}) / log(rho) steps, rounded "
-                       "up (the PIA demo shows how close the prediction is).").format(factor=factor)
+                       "up (the PIA demo shows how close the prediction is).").format(factor=Number(factor))
     if value < 0:
         return False, _("a negative count: log(rho) < 0, so dividing by it flips the "
                         "inequality rho^k <= factor.")
     if value == k - 1:
         return False, _("one step short: with this k, rho^k is still larger than {factor:g}; "
-                        "round the ratio of logarithms up, not down.").format(factor=factor)
+                        "round the ratio of logarithms up, not down.").format(factor=Number(factor))
     if value > k and s.rho ** (value - 1) <= factor:
         return False, _("that many steps are enough, but fewer are too: the task asks for the "
-                        "smallest k with rho^k <= {factor:g}.").format(factor=factor)
+                        "smallest k with rho^k <= {factor:g}.").format(factor=Number(factor))
     mixed = (math.log(factor) / math.log10(s.rho), math.log10(factor) / math.log(s.rho))
     if any(abs(value - m) <= 1 for m in mixed):
         return False, _("you mixed logarithm bases: use the same logarithm above and below.")
@@ -147,7 +147,7 @@ def pia_iterations(answer, points=PIA_POINTS, degree=3, factor=1e-6):
         return False, _("that is the count for the weighted PIA (rho of omega*); use rho(I - N) "
                         "of task 2.")
     return False, _("solve rho^k <= {factor:g} for k with logarithms, with rho = rho(I - N) "
-                    "from task 2.").format(factor=factor)
+                    "from task 2.").format(factor=Number(factor))
 
 
 # TRANSLATORS: the task's name, shown in brackets in the heading of the check's feedback
@@ -161,7 +161,7 @@ def pia_optimal_weight(answer, points=PIA_POINTS, degree=3):
     value = _number(answer, _("your omega"))
     if _near(value, s.omega_opt):
         return True, _("this is the optimal weight omega*; the rate drops "
-                       "from {rho:.4f} to {rho_opt:.4f}.").format(rho=s.rho, rho_opt=s.rho_opt)
+                       "from {rho:.4f} to {rho_opt:.4f}.").format(rho=Number(s.rho), rho_opt=Number(s.rho_opt))
     if (near := precision(value, s.omega_opt, 3)) is not None:
         return near
     if not 0 < value < 2:
@@ -175,6 +175,6 @@ def pia_optimal_weight(answer, points=PIA_POINTS, degree=3):
     rate = s.rate(value)
     return False, _("with your omega the rate is {rate:.4f}, but it can be smaller: choose "
                     "omega so that |1 - omega lambda_min| = |1 - omega lambda_max|.").format(
-                        rate=rate)
+                        rate=Number(rate))
 
 
