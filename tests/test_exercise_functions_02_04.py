@@ -257,3 +257,19 @@ def test_polish_feedback_writes_numbers_with_the_decimal_comma():
     assert not wrong and "u = 0,25" in wrong.message
     en = check.catmull_rom_point(right, points=pts, tau=0.35, t=1.25)
     assert "p(1.25)" in en.message and "0.35" in en.message
+
+
+def test_an_endless_loop_in_the_notebook_is_stopped():
+    import threading
+
+    def residuals(N, Q, P):
+        while True:
+            pass
+
+    out = {}
+    worker = threading.Thread(target=lambda: out.setdefault("r", check.pia_residuals_function(
+        residuals)))  # from a worker thread too: the bound is a watchdog, not a signal
+    worker.start()
+    worker.join(60)
+    assert not worker.is_alive()
+    _fails(out["r"], "ran longer than 2 s", "the start P = Q")
