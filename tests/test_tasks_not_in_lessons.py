@@ -152,3 +152,68 @@ def test_the_check_sees_a_copied_answer(lessons, printed):
     shown = re.search(r"(?<![\d.,])0\.[1-9]\d{5}(?![\d])", lessons["en"]).group(0)
     x = float(shown)
     assert _forms(x) & printed["en"]
+
+
+# The three "predict, then check in the demo" tasks the lessons used to answer (02 T8 the
+# tension, 03 T7 the parameterization, 04 T7 the weight): asked backwards or in a setting no
+# lesson shows. Their worked answers are formulas and, for each student, numbers; neither
+# may be in a lesson (the formulas in any spacing, with or without braces or TeX).
+BACKWARD = {
+    "02 task8": ["p1+p2-p0-p3", "p0+p3=p1+p2", "(p2-p0)-(p3-p1)", "1/2,1/8,1/2,-1/8"],
+    "03 task7": ["(0,0),(1,0),(1,1),(1,5)", "[0,0],[1,0],[1,1],[1,5]", "2/(2+√s)", "2/(2+\\sqrts)",
+                 "(0,1/4,1/2,1)", "(0,1/6,1/3,1)"],
+    "04 task7": ["(1+ρ)/2", "(1+\\rho)/2", "i-0.5n", "1-λmin/2", "1-\\lambda_min/2", "1-0.5λ"],
+}
+
+
+def _squeezed(text: str) -> str:
+    """Lower case, no spaces, braces, TeX fractions or subscripts; − as -."""
+    text = text.lower().replace("−", "-").replace("\\tfrac12", "1/2").replace("\\frac12", "1/2")
+    text = re.sub(r"\\[td]?frac\{?(\w+)\}?\{?(\w+)\}?", r"\1/\2", text)
+    text = re.sub(r"\\(left|right|,|;|!)", "", text)
+    text = re.sub(r"[\s{}$]", "", text)
+    return text.replace("_", "").replace("\\min", "min")
+
+
+def _backward_numbers(student_id: str) -> dict[str, list[float]]:
+    from lecture_splines.pia import pia_spectrum
+
+    p = np.asarray(data.catmull_rom(student_id).points, dtype=float)
+    w = (p[1] + p[2] - p[0] - p[3]) / 8  # the midpoint moves by tau w
+    rho = pia_spectrum(np.asarray(data.pia(student_id).points, dtype=float)).rho
+    half = (1 + rho) / 2  # the rate with omega = 0.5
+    return {"02 task8": [np.linalg.norm(w) / 2, *(p[1] + p[2]) / 2 + w / 2, *(p[1] + p[2]) / 2 + w],
+            "04 task7": [half, 10 * np.log(rho) / np.log(half)]}
+
+
+@pytest.mark.parametrize("edition", ["en", "pl"])
+def test_the_backward_demo_tasks_are_not_in_a_lesson(edition, lessons, printed):
+    lesson = _squeezed(lessons[edition])
+    found = [f"{task}: {f!r}" for task, forms in BACKWARD.items() for f in forms if _squeezed(f) in lesson]
+    for sid in IDS:
+        for task, numbers in _backward_numbers(sid).items():
+            for x in numbers:
+                if _simple(x):
+                    continue
+                for form in _forms(abs(x)):
+                    shown = form.replace(".", ",") if edition == "pl" else form
+                    if shown in printed[edition]:
+                        found.append(f"{sid} {task}: {shown}")
+    assert not found, "\n".join(found)
+
+
+def test_the_backward_tasks_ask_what_their_guard_checks():
+    """The guard's formulas are those of the tasks' worked answers (so it guards these tasks)."""
+    gids = {"02 task8": "task8_written", "03 task7": "task7_written", "04 task7": "task7_written"}
+    for edition in ("en", "pl"):
+        sources = {p.parent.name[:2]: p for p in _sources(edition)}
+        for task, gid in gids.items():
+            cells = nbformat.read(sources[task[:2]], 4).cells
+            text = _squeezed("\n".join(c.source for c in cells
+                                       if c.metadata.get("nbgrader", {}).get("grade_id") in (gid, gid.replace("written", "text"))))
+            assert any(_squeezed(f) in text for f in BACKWARD[task]), (edition, task)
+
+
+def test_the_backward_guard_sees_a_copied_formula():
+    assert _squeezed("$w = \\tfrac18 (p_1 + p_2 - p_0 - p_3)$").find(_squeezed("p1+p2-p0-p3")) >= 0
+    assert _squeezed("\\rho(I - 0.5 N) = (1 + \\rho)/2") .find(_squeezed("(1+\\rho)/2")) >= 0
