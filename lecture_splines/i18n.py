@@ -140,6 +140,33 @@ def yes_no(flag) -> str:
     return gettext("True") if bool(flag) else gettext("False")
 
 
+#: The decimal sign each language prints (CONTRIBUTING, "Decimal separators"): a point in
+#: both, as the lecture writes τ = 0.5 and as Python reads and prints numbers; a comma
+#: would be ambiguous in a list ("0,5, 1,5"). Answers with a decimal comma are still read.
+DECIMAL_SIGN = {"en": ".", "pl": "."}
+
+
+class Number(float):
+    """A number for a message: formatted (``{x:g}``, ``{x:.4f}``) with the current
+    language's decimal sign (:data:`DECIMAL_SIGN`).
+
+    >>> set_language("pl"), "{x:.3f}".format(x=Number(0.5)), set_language("en"), str(Number(0.5))
+    ('pl', '0.500', 'en', '0.5')
+    """
+
+    def __format__(self, spec: str) -> str:
+        text = float.__format__(self, spec or "g")
+        return text.replace(".", DECIMAL_SIGN[_current])
+
+    def __str__(self) -> str:
+        return self.__format__("g")
+
+
+def number(value, spec: str = "g") -> str:
+    """``format(value, spec)`` with the current language's decimal sign (:class:`Number`)."""
+    return format(Number(value), spec)
+
+
 def N_(message: str) -> str:
     """Mark ``message`` for the catalogue without translating it now (module-level
     tables); translate it with :func:`gettext` where it is shown."""
