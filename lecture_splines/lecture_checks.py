@@ -569,7 +569,7 @@ _check(
     derived=nt.natural_spline_piece,
     lost_in_extraction=True,
     holds_note=N_("The formula is an image missing from the text; checked: the usual piecewise "
-    "form S_i(x) = a_i + b_i(x − x_i) + c_i(x − x_i)² + d_i(x − x_i)³ the README renders, "
+    "form S_i(x) = a_i + b_i(x − x_i) + c_i(x − x_i)² + d_i(x − x_i)³ of the lecture's notes, "
     "which is the derivation's natural_spline_piece(i)."),
 )
 _check(
@@ -855,8 +855,8 @@ _check(
     "system: solving it gives c2 = 3(p_{i+1} − p_{i−1}) − 2τ(p_i − p_{i−2}) − "
     "τ(p_{i+1} − p_{i−1}) and c3 = −2(p_{i+1} − p_{i−1}) + τ(p_i − p_{i−2}) + "
     "τ(p_{i+1} − p_{i−1}), a segment ending at p_{i+1}. The consequence of the misprint "
-    "c0 + c1 + c2 + c3 = p_{i+1}; fixing that equation to p_i makes this hold (so "
-    "likely_meant is None here: the fix belongs to catmull_rom.system.p_at_1)."),
+    "c0 + c1 + c2 + c3 = p_{i+1}; fixing that equation to p_i makes this hold (the "
+    "fix belongs to the equation p(1) = p_i, not to the coefficients)."),
 )
 
 _PRINTED_COMBINATIONS = {
@@ -937,8 +937,8 @@ _check(
     "[b1 b2 b3 b4]^T = M^T u. Entry k of M u is c_k with the points replaced by "
     "1, u, u², u³, not the weight of a point (e.g. it gives b1 = u, b2 = τ(u² − 1)): "
     "the slide "
-    "writes M u: wrong unless M there means the transposed matrix (the lecture README "
-    "renders it as M^T u)."),
+    "writes M u: wrong unless M there means the transposed matrix (the lecture's notes "
+    "write it as M^T u)."),
 )
 _check(
     "catmull_rom.partition_of_unity", SLIDE_CR,
