@@ -142,6 +142,9 @@ class EndConditionsUI(NaturalSplineUI):
     def _build(self):
         super()._build()
         self._dropdown("bc", _bc_options(), self._bc0, _("end condition"))
+        # the change per piece is the natural spline's lesson (01): no toggle for it here,
+        # so the controls take one row less and the demo fits its slide
+        self.controls["change"].layout.display = "none"
         self.artists["S"].set_label(_("S on [a, b]"))
         self.artists["S_beyond"].set_label(_("continuation beyond"))
 
