@@ -361,11 +361,14 @@ def _build(notebooks, out_dir, log):
     return written
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def both_languages_cli(build_fn, argv, description: str, default_out: str, label: str) -> int:
+    """The command line of ``make handouts`` and ``make notes``: the notebooks given, or
+    by default the English topic notebooks into ``OUT`` and the Polish ones into
+    ``OUT/pl``, each through ``build_fn(notebooks, out_dir)``."""
+    parser = argparse.ArgumentParser(description=description)
     parser.add_argument("notebooks", nargs="*", type=Path,
-                        help=f"notebooks to print (default: notebooks/{TOPIC_GLOB})")
-    parser.add_argument("--out", type=Path, default=Path("handouts"), help="output folder")
+                        help=f"notebooks (default: notebooks/{TOPIC_GLOB} and notebooks/pl/{TOPIC_GLOB})")
+    parser.add_argument("--out", type=Path, default=Path(default_out), help="output folder")
     args = parser.parse_args(argv)
     if args.notebooks:
         jobs = [(args.notebooks, args.out)]
@@ -374,11 +377,15 @@ def main(argv=None) -> int:
                 (sorted(PL_NOTEBOOKS.glob(TOPIC_GLOB)), args.out / "pl")]
     try:
         for notebooks, out in jobs:
-            build(notebooks, out)
+            build_fn(notebooks, out)
     except (ValueError, RuntimeError) as exc:
-        print(f"handouts: {exc}", file=sys.stderr)
+        print(f"{label}: {exc}", file=sys.stderr)
         return 1
     return 0
+
+
+def main(argv=None) -> int:
+    return both_languages_cli(build, argv, __doc__.split("\n\n")[0], "handouts", "handouts")
 
 
 if __name__ == "__main__":

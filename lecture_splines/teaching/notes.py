@@ -19,7 +19,6 @@ once and each slide's cells are cut out of the page as one screenshot.
 """
 from __future__ import annotations
 
-import argparse
 import base64
 import re
 import sys
@@ -192,23 +191,7 @@ def _build(notebooks, out_dir, log):
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("notebooks", nargs="*", type=Path,
-                        help=f"notebooks (default: notebooks/{handouts.TOPIC_GLOB} and notebooks/pl/...)")
-    parser.add_argument("--out", type=Path, default=Path("notes"), help="output folder")
-    args = parser.parse_args(argv)
-    if args.notebooks:
-        jobs = [(args.notebooks, args.out)]
-    else:
-        jobs = [(sorted(handouts.NOTEBOOKS.glob(handouts.TOPIC_GLOB)), args.out),
-                (sorted(handouts.PL_NOTEBOOKS.glob(handouts.TOPIC_GLOB)), args.out / "pl")]
-    try:
-        for notebooks, out in jobs:
-            build(notebooks, out)
-    except (ValueError, RuntimeError) as exc:
-        print(f"notes: {exc}", file=sys.stderr)
-        return 1
-    return 0
+    return handouts.both_languages_cli(build, argv, __doc__.split("\n\n")[0], "notes", "notes")
 
 
 if __name__ == "__main__":

@@ -28,7 +28,6 @@ import copy
 import hashlib
 import html
 import io
-import json
 import re
 import shutil
 import subprocess
