@@ -20,7 +20,9 @@ def _notebook():
         new_markdown_cell("Say this.", metadata={"slideshow": {"slide_type": "notes"}}),
         new_code_cell("setup()", metadata={"slideshow": {"slide_type": "skip"}},
                       outputs=[new_output("stream", name="stdout", text="ready\n")]),
-        new_code_cell("sp.solve(eqs)", outputs=[new_output("execute_result", data={"text/plain": "[1]"})]),
+        new_code_cell("sp.solve(eqs)", metadata={"tags": ["lesson-code"]},
+                      outputs=[new_output("execute_result", data={"text/plain": "[1]"})]),
+        new_code_cell("plot(curve)", outputs=[new_output("stream", name="stdout", text="drawn\n")]),
         new_code_cell("ui = catmull_rom_ui()\nui", outputs=[
             new_output("display_data", data={"text/plain": WIDGETS}),
             new_output("display_data", data={"image/png": "iVBORw0KGgo=", "text/html": "<div>Figure</div>",
@@ -39,6 +41,8 @@ def test_a_page_shows_what_the_handout_shows_with_set_up_code_folded():
     assert setup.metadata["tags"] == ["hide-input"] and setup.outputs  # folded, output kept
     lesson = next(c for c in page.cells if c.source == "sp.solve(eqs)")
     assert "hide-input" not in lesson.metadata.get("tags", [])  # the lesson's code stays
+    plot = next(c for c in page.cells if c.source == "plot(curve)")
+    assert plot.metadata["tags"] == ["hide-input"]  # other code: folded, as in the deck
     demo = next(i for i, c in enumerate(page.cells) if c.source.startswith("ui ="))
     kept = page.cells[demo].outputs
     assert [list(o["data"]) for o in kept] == [["image/png"]]  # the static figure only
