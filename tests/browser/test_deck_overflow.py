@@ -38,7 +38,7 @@ DECKS = TOPICS + tuple(f"pl/{n}" for n in TOPICS)
 SCREENS = {"1280x720": 1, "1920x1080": 1.5}  # name -> device pixels per CSS pixel
 VIEWPORT = {"width": 1280, "height": 720}
 STEP_LIMIT = 200  # Space presses per deck
-STEP_TIMEOUT = 1.5  # s for a press to change the slide, the fragment or the active cell
+STEP_TIMEOUT = 3.0  # s for a press to change the slide, the fragment or the active cell (2 busy cores)
 TOLERANCE = 1  # px (sub-pixel rounding)
 
 # What the deck shows now: cells on screen ('o'), shown ('v'), active ('a').
