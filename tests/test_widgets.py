@@ -712,6 +712,25 @@ def test_mouse_moves_are_coalesced_in_an_event_loop(interactive, monkeypatch):
     """In the kernel's event loop, moves that arrive together are drawn once, at the
     latest position; a release right after them draws the final state itself."""
     import asyncio
+    import threading
+
+    from lecture_splines.widgets import _core
+
+    monkeypatch.setattr(_core, "_in_kernel", lambda: True)  # as in a notebook's kernel
+
+    def run(coro):  # a loop of its own, in a thread (another library's loop may be running here)
+        out = {}
+
+        def target():
+            try:
+                asyncio.run(coro)
+            except BaseException as exc:  # noqa: BLE001 - re-raised below
+                out["error"] = exc
+        worker = threading.Thread(target=target)
+        worker.start()
+        worker.join()
+        if "error" in out:
+            raise out["error"]
 
     ui = catmull_rom_ui(interactive=interactive)
     updates = []
@@ -729,13 +748,13 @@ def test_mouse_moves_are_coalesced_in_an_event_loop(interactive, monkeypatch):
         await asyncio.sleep(0)
 
     start = ui.points[1]
-    asyncio.run(burst(release=False))
+    run(burst(release=False))
     assert len(updates) == 1  # drawn once, at the latest position
     np.testing.assert_array_equal(updates[0], ui.points[1])
     assert updates[0][0] > start[0]
     ui._on_release(MouseEvent("button_release_event", ui.canvas, *ui.ax.transData.transform(ui.points[1]), button=1))
     updates.clear()
-    asyncio.run(burst(release=True))
+    run(burst(release=True))
     assert len(updates) == 1  # the release's own update; the scheduled one is dropped
     np.testing.assert_array_equal(updates[0], ui.points[1])
     check_state(ui)

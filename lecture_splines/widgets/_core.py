@@ -60,6 +60,7 @@ DOM contract (tested in a real browser by tests/browser/)
 from __future__ import annotations
 
 import html
+import sys
 import io
 import json
 
@@ -153,10 +154,19 @@ def _interactive_canvas(fig):
     return canvas
 
 
+def _in_kernel() -> bool:
+    """True in a notebook: an IPython kernel runs in this process."""
+    kernelbase = sys.modules.get("ipykernel.kernelbase")
+    return kernelbase is not None and kernelbase.Kernel.initialized()
+
+
 def _running_loop():
-    """The asyncio loop running in this thread (the kernel's, in a notebook), or None."""
+    """The kernel's asyncio loop when called from it (in a notebook), or None: outside a
+    kernel (a script, the tests, another library's loop) every move is drawn at once."""
     import asyncio
 
+    if not _in_kernel():
+        return None
     try:
         return asyncio.get_running_loop()
     except RuntimeError:
