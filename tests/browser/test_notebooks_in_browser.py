@@ -141,12 +141,14 @@ def test_notebook_runs_and_its_demo_responds(lab_server, page, name):
     _assert_browser_shows_kernel_figure(nb, "the slider steps")
 
     geometry, image, valid = nb.geometry(), nb.image_hash(), nb.message() == ""
+    point0 = lab_server.kernel_eval(name, "ui.points[0].tolist()")
     start, target = nb.drag(1, *_drag_vector(geometry, 1))
     what = f"dragging point 1 from {start} to {target} (canvas px)"
     _within(f"the kernel to see point 1 at the release position after {what}", _wait_point_at, nb, 1, start, target)
     _within(f"the figure to change after {what}", nb.wait_image_not, image)
-    moved = nb.geometry()["points_px"]
-    assert moved[0] == geometry["points_px"][0], "dragging point 1 moved point 0"
+    # (in data coordinates: a demo whose view is fitted at every edit, 03's, moves the
+    # pixels of every point when the view changes)
+    assert lab_server.kernel_eval(name, "ui.points[0].tolist()") == point0, "dragging point 1 moved point 0"
     # The caption names the controls (unchanged by a drag); a valid state stays valid.
     if valid:
         assert "invalid" not in nb.caption() and nb.message() == "", (nb.caption(), nb.message())
