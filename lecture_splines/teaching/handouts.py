@@ -330,7 +330,9 @@ def build(notebooks, out_dir: Path, log=print) -> list[Path]:
     return off_event_loop(_build, notebooks, out_dir, log)
 
 
-def _build(notebooks, out_dir, log):
+def checked_notebooks(notebooks, what: str):
+    """The notebooks as paths (ValueError if none or one is missing) and Playwright's
+    ``sync_playwright`` (RuntimeError naming ``what`` if it is not installed)."""
     notebooks = [Path(p) for p in notebooks]
     if not notebooks:
         raise ValueError("notebooks: no notebook given")
@@ -340,7 +342,12 @@ def _build(notebooks, out_dir, log):
     try:
         from playwright.sync_api import sync_playwright
     except ImportError as exc:
-        raise RuntimeError("Python playwright is needed for the handouts (pip install -e '.[dev]')") from exc
+        raise RuntimeError(f"Python playwright is needed for the {what} (pip install -e '.[teach]')") from exc
+    return notebooks, sync_playwright
+
+
+def _build(notebooks, out_dir, log):
+    notebooks, sync_playwright = checked_notebooks(notebooks, "handouts")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []

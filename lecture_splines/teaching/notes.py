@@ -156,16 +156,7 @@ def build(notebooks, out_dir: Path, log=print) -> list[Path]:
 
 
 def _build(notebooks, out_dir, log):
-    notebooks = [Path(p) for p in notebooks]
-    if not notebooks:
-        raise ValueError("notebooks: no notebook given")
-    missing = [str(p) for p in notebooks if not p.is_file()]
-    if missing:
-        raise ValueError(f"notebooks: not found: {missing}")
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError as exc:
-        raise RuntimeError("Python playwright is needed for the notes (pip install -e '.[dev]')") from exc
+    notebooks, sync_playwright = handouts.checked_notebooks(notebooks, "notes")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
