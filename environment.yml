@@ -12,7 +12,7 @@ dependencies:
   - sympy>=1.12
   - matplotlib>=3.7
   - ipywidgets>=8.0
-  - ipympl>=0.9.3
+  - anywidget>=0.9
   - jupyterlab>=4.0
   - jupyterlab-slideshow>=0.3.4
   - jupyter-server-mathjax>=0.2.6

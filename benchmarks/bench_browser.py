@@ -9,7 +9,7 @@ figure has 2.25x the pixels) - Run All, then medians over N actions of
 and one paced drag (a move every 16 ms, as a hand at 60 Hz, for about a second):
 the distinct images drawn while the button is down, per second (target >= 20 fps).
 Both ends are timed in the page with performance.now(): the keydown / mouseup event and
-ipympl's drawImage onto the image canvas (a wrapped drawImage records every frame and
+the figure's drawImage onto its image canvas (a wrapped drawImage records every frame and
 its pixel hash; the latency ends at the first frame equal to the settled image). The
 browser paints that canvas on its next frame (<= 16 ms later), not included.
 After each action the settled canvas is compared with the kernel's figure (as in the

@@ -3,9 +3,9 @@
 The target is the *compute* part of a callback (the numeric API plus the artist
 data), <= 5 ms. For information, the whole kernel-side callback is timed too:
 compute + set_data + blit (or full draw) + geometry/caption widgets, once with the
-static Agg canvas and once with ipympl's canvas including the PNG frame it sends to
-the browser (``syncing_data_url`` off, as when a frontend is connected). The
-browser adds the websocket round trip on top (tests/browser/ measures it).
+static Agg canvas and once with the interactive figure widget, including the frame it
+encodes for the browser (as when a browser view is connected). The browser adds the
+websocket round trip on top (``python -m benchmarks browser`` measures it).
 
 ``python -m benchmarks widgets``
 """
@@ -16,7 +16,7 @@ from lecture_splines.widgets import (
     bspline_interpolation_ui,
     end_conditions_ui,
     catmull_rom_ui,
-    ipympl_available,
+    interactive_available,
     natural_spline_ui,
     pia_ui,
 )
@@ -75,12 +75,12 @@ def run():
                 yield single(f"end_conditions: compute at defaults, bc={bc}", ui._compute, target_ms=5)
 
     yield "-- whole kernel-side callback (information) --"
-    modes = [("Agg", False)] + ([("ipympl", True)] if ipympl_available() else [])
+    modes = [("Agg", False)] + ([("widget", True)] if interactive_available() else [])
     for label, interactive in modes:
         for topic, factory, name, values in CASES:
             ui = factory(interactive=interactive)
-            if interactive:
-                ui.canvas.syncing_data_url = False  # as with a frontend attached
+            if interactive:  # as with a browser view connected: every frame is encoded and sent
+                ui.canvas._front_end_ready(1.0)
             yield single(f"{topic}: slider {name} callback, {label}", _alternate(_set(ui, name), values))
             yield single(f"{topic}: drag-release callback, {label}", _drag(ui))
             yield single(f"{topic}: full redraw, {label}", lambda ui=ui: ui.update(full=True), repeat=3)

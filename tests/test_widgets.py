@@ -7,8 +7,9 @@ state, and never leaves a stale plot -- the curve artists hold exactly what the
 numeric API gives for the current state (recomputed here independently), or are
 hidden while a message is shown. Changes update the same figure and artists in
 place, the caption names the new value, the blitted image equals a full redraw, and
-the mouse path (ipympl's messages) handles throttled moves. Both canvases are
-tested: ipympl's (no frontend) and the static Agg fallback.
+the mouse path (the browser's messages to the figure widget, _figure.py) handles
+late moves and answers each message. Both canvases are tested: the interactive
+widget's (no front end) and the static Agg fallback.
 
 The real-browser tests (JupyterLab + Chromium) live in tests/browser/.
 """
@@ -31,7 +32,7 @@ from lecture_splines.widgets import (
     clamped_slopes,
     end_conditions_ui,
     catmull_rom_ui,
-    ipympl_available,
+    interactive_available,
     natural_spline_ui,
     pia_ui,
 )
@@ -41,7 +42,7 @@ from lecture_splines.widgets._natural import FUNCTIONS, sample_nodes
 CANVAS_PX = [round(FIGSIZE[0] * DPI), round(FIGSIZE[1] * DPI)]  # CSS pixels of the canvas
 HEIGHT_PX = CANVAS_PX[1]
 
-MODES = [False] + ([True] if ipympl_available() else [])
+MODES = [False] + ([True] if interactive_available() else [])
 FACTORIES = {
     "catmull_rom": catmull_rom_ui,
     "natural": natural_spline_ui,
@@ -168,10 +169,16 @@ def curve_names(ui):
 
 
 def check_state(ui):
-    """The figure shows the current state: the API's numbers, or a message and nothing."""
+    """The figure shows the current state: the API's numbers, or a message and nothing.
+
+    While a mouse drag is in progress the caption and the geometry wait for the release
+    (test_mouse_drag_handles_release_and_late_moves): only the figure and the message
+    are checked then."""
+    dragging = ui._drag_index is not None
     geometry = json.loads(ui.geometry.value)
     assert geometry["canvas"] == CANVAS_PX
-    np.testing.assert_allclose(geometry["points_px"], ui.points_px(), atol=0.01)
+    if not dragging:
+        np.testing.assert_allclose(geometry["points_px"], ui.points_px(), atol=0.01)
     np.testing.assert_array_equal(np.column_stack(ui.artists["points"].get_data()), ui.points)
     try:
         ref = reference(ui)
@@ -181,7 +188,7 @@ def check_state(ui):
         assert not ui.valid
         for name in curve_names(ui):
             assert not ui.artists[name].get_visible(), f"stale artist {name!r} still visible"
-        assert "invalid" in ui.caption.value
+        assert dragging or "invalid" in ui.caption.value
         assert ui._message_widget.value and "&#9888;" in ui._message_widget.value
         return None
     assert ui.message == "", ui.message
@@ -203,6 +210,8 @@ def check_state(ui):
     for name in curve_names(ui):  # visible exactly when its toggle says so
         shown = ui._curves[name][1]()
         assert ui.artists[name].get_visible() == shown, name
+    if dragging:
+        return ref
     if "residual" in ref:
         assert f"residual = {ref['residual']:.3e}" in ui.caption.value
     if "max_error" in ref:
@@ -303,15 +312,91 @@ def test_dom_contract_classes(interactive):
         assert toggle.value is False
 
 
-@pytest.mark.skipif(not ipympl_available(), reason="needs ipympl")
-def test_ipympl_canvas_is_quiet():
-    from ipympl.backend_nbagg import Canvas
+def decode_frame(content, buffers):
+    """A frame message of the figure widget as the browser decodes it (_figure.js)."""
+    values = np.frombuffer(buffers[0], dtype=np.uint32)
+    lengths = np.frombuffer(buffers[1], dtype="<u4")
+    pixels = np.repeat(values, lengths).view(np.uint8)
+    return pixels.reshape(content["height"], content["width"], 4)
+
+
+def sent_messages(ui, monkeypatch):
+    """Messages the figure widget sends to the browser, as (content, buffers)."""
+    sent = []
+    monkeypatch.setattr(ui.canvas.view, "send", lambda content, buffers=None: sent.append((content, buffers)))
+    return sent
+
+
+def browser_says(ui, content):
+    """A message from the browser to the figure widget (the path _figure.js takes)."""
+    ui.canvas.view._handle_message(ui.canvas.view, content, [])
+
+
+@pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
+def test_figure_widget_sends_exact_frames_once_a_browser_is_ready(monkeypatch):
+    from lecture_splines.widgets._figure import FrameCanvas
 
     ui = catmull_rom_ui()
-    assert ui.interactive and isinstance(ui.canvas, Canvas)
-    c = ui.canvas
-    assert c.toolbar_visible is False and c.header_visible is False
-    assert c.footer_visible is False and c.resizable is False
+    assert ui.interactive and isinstance(ui.canvas, FrameCanvas)
+    assert ui.canvas.view._size == CANVAS_PX
+    sent = sent_messages(ui, monkeypatch)
+    ui.controls["tau"].value = 0.7
+    assert sent == []  # no browser view yet (a notebook run by nbclient): no frames
+    browser_says(ui, {"type": "ready", "ratio": 1})
+    ui.controls["tau"].value = 0.8  # a slider move blits and sends one frame
+    frames = [(c, b) for c, b in sent if c["type"] == "frame"]
+    assert len(frames) == 2  # the current image on "ready", then the new one
+    np.testing.assert_array_equal(decode_frame(*frames[-1]), np.asarray(ui.canvas.buffer_rgba()))
+    before = decode_frame(*frames[0])
+    assert before.shape == (CANVAS_PX[1], CANVAS_PX[0], 4) and not np.array_equal(before, decode_frame(*frames[1]))
+
+
+@pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
+def test_figure_widget_at_a_device_pixel_ratio(monkeypatch):
+    """A browser at 150 % zoom: the figure is drawn at 1.5x the pixels, the same CSS
+    size and geometry; nonsense ratios count as 1."""
+    ui = natural_spline_ui()
+    px = ui.points_px()
+    sent = sent_messages(ui, monkeypatch)
+    browser_says(ui, {"type": "ready", "ratio": 1.5})
+    assert ui.fig.dpi == 1.5 * DPI
+    (content, buffers), = [(c, b) for c, b in sent if c["type"] == "frame"]
+    assert (content["width"], content["height"]) == (1.5 * CANVAS_PX[0], 1.5 * CANVAS_PX[1])
+    np.testing.assert_array_equal(decode_frame(content, buffers), np.asarray(ui.canvas.buffer_rgba()))
+    np.testing.assert_allclose(ui.points_px(), px)
+    assert json.loads(ui.geometry.value)["canvas"] == CANVAS_PX
+    image = np.asarray(ui.canvas.buffer_rgba()).copy()
+    ui.update(full=True)
+    np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), image)  # nothing stale
+    for bad in ("x", None, float("nan"), 0, -2, 1e9):
+        browser_says(ui, {"type": "ready", "ratio": bad})
+        assert ui.fig.dpi == DPI
+
+
+@pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
+def test_figure_widget_answers_every_mouse_message_after_its_frame(monkeypatch):
+    """The browser sends the next move only after the "ack" of the previous one, so
+    every message is answered, after the frame it caused, even a malformed one."""
+    ui = catmull_rom_ui()
+    browser_says(ui, {"type": "ready", "ratio": 1})
+    sent = sent_messages(ui, monkeypatch)
+    x, y = pixel(ui, ui.points[1])
+    for name, dx in (("press", 0), ("move", 10), ("move", 20), ("release", 25)):
+        browser_says(ui, {"type": "mouse", "name": name, "x": x + dx, "y": HEIGHT_PX - y, "button": 1})
+        kinds = [c["type"] for c, _ in sent]
+        assert kinds[-1] == "ack" and kinds.count("ack") == 1
+        assert kinds[:-1] == ([] if name == "press" else ["frame"])
+        sent.clear()
+    np.testing.assert_allclose(ui.points[1], ui.ax.transData.inverted().transform((x + 25, y)))
+    check_state(ui)
+    for bad in ({"type": "mouse"}, {"type": "mouse", "name": "move", "x": "a", "y": 1},
+                {"type": "mouse", "name": "jump", "x": 1, "y": 1}, {"type": "mouse", "name": "move", "x": np.nan, "y": 1}):
+        browser_says(ui, bad)
+        assert [c["type"] for c, _ in sent] == ["ack"]
+        sent.clear()
+    browser_says(ui, "not a dict")
+    browser_says(ui, {"type": "unknown"})
+    assert sent == []
 
 
 @pytest.mark.parametrize(
@@ -487,7 +572,7 @@ def test_bspline_view_fits_data_and_control_points_at_every_edit(interactive):
     check_state(ui)
 
 
-@pytest.mark.skipif(not ipympl_available(), reason="needs ipympl")
+@pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
 def test_bspline_view_stays_fixed_while_a_point_is_dragged():
     from matplotlib.backend_bases import MouseEvent
 
@@ -552,7 +637,7 @@ def test_natural_change_panel_off_and_end_conditions_without_it():
     assert ef.change_ax.get_visible() and np.isfinite(ef.artists["change"].get_ydata()).any()
 
 
-@pytest.mark.skipif(not ipympl_available(), reason="needs ipympl")
+@pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
 def test_natural_change_panel_adds_no_full_draw_while_dragging(monkeypatch):
     """The change is one more artist's data: a mouse move blits, as without the panel."""
     from matplotlib.backend_bases import MouseEvent
@@ -694,12 +779,12 @@ def test_view_change_redraws_only_the_upper_axes_with_the_full_draws_pixels(inte
     for step, degree in enumerate((5, 2, 4, 1, 3, 5)):
         slider.value = degree
         views.add((ui.ax.get_xlim(), ui.ax.get_ylim()))
-        assert ui._without_view is not None  # the partial path ran
+        assert ui._without  # the partial path ran
         image = np.asarray(ui.canvas.buffer_rgba()).copy()
         if step % 2:  # (a full draw now and then: the cache is dropped and built again)
             ui.update(full=True)
             np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), image)
-            assert ui._without_view is None
+            assert ui._without == {}
             full.clear()
         else:
             assert not full
@@ -708,56 +793,34 @@ def test_view_change_redraws_only_the_upper_axes_with_the_full_draws_pixels(inte
 
 
 @pytest.mark.parametrize("interactive", MODES)
-def test_mouse_moves_are_coalesced_in_an_event_loop(interactive, monkeypatch):
-    """In the kernel's event loop, moves that arrive together are drawn once, at the
-    latest position; a release right after them draws the final state itself."""
-    import asyncio
-    import threading
-
-    from lecture_splines.widgets import _core
-
-    monkeypatch.setattr(_core, "_in_kernel", lambda: True)  # as in a notebook's kernel
-
-    def run(coro):  # a loop of its own, in a thread (another library's loop may be running here)
-        out = {}
-
-        def target():
-            try:
-                asyncio.run(coro)
-            except BaseException as exc:  # noqa: BLE001 - re-raised below
-                out["error"] = exc
-        worker = threading.Thread(target=target)
-        worker.start()
-        worker.join()
-        if "error" in out:
-            raise out["error"]
-
-    ui = catmull_rom_ui(interactive=interactive)
-    updates = []
-    update = ui.update
-    monkeypatch.setattr(ui, "update", lambda **kw: (updates.append(ui.points[1].copy()), update(**kw))[1])
-    async def burst(release):
-        x, y = ui.ax.transData.transform(ui.points[1])
-        ui._on_press(MouseEvent("button_press_event", ui.canvas, x, y, button=1))
-        for k in range(1, 6):
-            ui._on_motion(MouseEvent("motion_notify_event", ui.canvas, x + 3 * k, y, button=1))
-        assert not updates  # nothing drawn yet: one redraw is scheduled
-        if release:
-            ui._on_release(MouseEvent("button_release_event", ui.canvas, x + 20, y, button=1))
-        await asyncio.sleep(0)
-        await asyncio.sleep(0)
-
-    start = ui.points[1]
-    run(burst(release=False))
-    assert len(updates) == 1  # drawn once, at the latest position
-    np.testing.assert_array_equal(updates[0], ui.points[1])
-    assert updates[0][0] > start[0]
-    ui._on_release(MouseEvent("button_release_event", ui.canvas, *ui.ax.transData.transform(ui.points[1]), button=1))
-    updates.clear()
-    run(burst(release=True))
-    assert len(updates) == 1  # the release's own update; the scheduled one is dropped
-    np.testing.assert_array_equal(updates[0], ui.points[1])
-    check_state(ui)
+@pytest.mark.parametrize("factory", [natural_spline_ui, end_conditions_ui])
+def test_lower_panel_rescale_redraws_only_that_axes_with_the_full_draws_pixels(factory, interactive, monkeypatch):
+    """Dragging a node out grows the lower panel's limits, the release after dragging it
+    back shrinks them: after the first time only that axes is drawn again, on the cached
+    rest of the figure (no draw of the whole figure), and the canvas is the full draw's
+    pixel for pixel."""
+    ui = factory(interactive=interactive)
+    draws = []
+    fig_draw = ui.fig.draw
+    monkeypatch.setattr(ui.fig, "draw", lambda renderer: (draws.append(1), fig_draw(renderer))[1])
+    lower = ui.axes[1]
+    limits = []
+    for rep in range(3):
+        for dy in (0.8, -0.8):
+            x, y = ui.ax.transData.transform(ui.points[3])
+            x2, y2 = ui.ax.transData.transform(ui.points[3] + (0, dy))
+            ui._on_press(MouseEvent("button_press_event", ui.canvas, x, y, button=1))
+            ui._on_motion(MouseEvent("motion_notify_event", ui.canvas, x2, y2, button=1))
+            ui._on_release(MouseEvent("button_release_event", ui.canvas, x2, y2, button=1))
+            limits.append(lower.get_ylim())
+            if rep:
+                assert not draws, (rep, dy)
+            draws.clear()
+            check_state(ui)
+    assert len(set(limits)) >= 2  # the limits did change
+    image = np.asarray(ui.canvas.buffer_rgba()).copy()
+    ui.update(full=True)
+    np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), image)
 
 
 def test_axes_limits_fixed_while_dragging():
@@ -787,11 +850,11 @@ def pixel(ui, xy):
 
 
 def send(ui, kind, x, y, button=1, dblclick=False):
-    """A mouse event as the canvas gets it: ipympl's JSON message, or matplotlib's."""
-    if ui.interactive:  # the path ipympl's frontend takes (y from the top, JS buttons)
-        msg = {"type": "dblclick" if dblclick else kind, "x": x, "y": HEIGHT_PX - y, "button": button - 1,
-               "buttons": 1 if kind != "button_release" else 0, "modifiers": [], "guiEvent": None}
-        ui.canvas.handle_event(msg)
+    """A mouse event as the canvas gets it: the browser's message, or matplotlib's."""
+    if ui.interactive:  # the path _figure.js takes (CSS pixels, y from the top)
+        name = {"button_press": "press", "motion_notify": "move", "button_release": "release"}[kind]
+        browser_says(ui, {"type": "mouse", "name": name, "x": x, "y": HEIGHT_PX - y, "button": button,
+                          "dblclick": dblclick})
     else:
         name = kind + "_event"
         kw = dict(button=button, dblclick=dblclick) if kind != "motion_notify" else {}
@@ -806,14 +869,18 @@ def test_mouse_drag_handles_release_and_late_moves(interactive):
     send(ui, "motion_notify", x + 30, y)  # nothing grabbed: ignored
     np.testing.assert_array_equal(ui.points, P0)
     send(ui, "button_press", x + 3, y - 3)  # within the pick radius
+    caption, geometry = ui.caption.value, ui.geometry.value
+    image = np.asarray(ui.canvas.buffer_rgba()).copy()
     send(ui, "motion_notify", x + 20, y + 10)  # live update while dragging
     live = ui.points[1]
     assert not np.allclose(live, P0[1])
-    check_state(ui)
+    assert not np.array_equal(np.asarray(ui.canvas.buffer_rgba()), image)  # the figure follows
+    np.testing.assert_allclose(ui.artists["points"].get_xydata()[1], live)
+    assert (ui.caption.value, ui.geometry.value) == (caption, geometry)  # the readouts at the release
     send(ui, "button_release", x + 40, y + 25)
     target = ui.ax.transData.inverted().transform((x + 40, y + 25))
     np.testing.assert_allclose(ui.points[1], target)
-    send(ui, "motion_notify", x + 90, y + 90)  # ipympl's trailing throttled move: ignored
+    send(ui, "motion_notify", x + 90, y + 90)  # a late move after the release: ignored
     np.testing.assert_allclose(ui.points[1], target)
     np.testing.assert_array_equal(np.delete(ui.points, 1, 0), np.delete(P0, 1, 0))
     check_state(ui)
@@ -881,7 +948,7 @@ def test_static_fallback_renders_pngs_through_a_display_handle(monkeypatch):
     assert "τ = 1.20" in ui.caption.value
 
 
-@pytest.mark.skipif(not ipympl_available(), reason="needs ipympl")
+@pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
 def test_interactive_display_shows_the_canvas_alone(monkeypatch):
     import IPython.display
 
@@ -889,16 +956,25 @@ def test_interactive_display_shows_the_canvas_alone(monkeypatch):
     monkeypatch.setattr(IPython.display, "display", lambda *objs, **kw: shown.extend(objs))
     ui = pia_ui()
     ui._ipython_display_()
-    assert shown[1] is ui.canvas  # not inside a Box: keeps ipympl's static PNG
-    bundle = ui.canvas._repr_mimebundle_()
-    assert bundle["image/png"] and "application/vnd.jupyter.widget-view+json" in bundle
+    assert shown[1] is ui.canvas.view  # not inside a Box: its bundle keeps the static PNG
+    bundle = ui.canvas.view._repr_mimebundle_()
+    bundle = bundle[0] if isinstance(bundle, tuple) else bundle
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert bundle["text/plain"] == f"Figure({CANVAS_PX[0]}x{CANVAS_PX[1]})"
+    import base64
+    import io
+
+    from PIL import Image
+
+    png = np.asarray(Image.open(io.BytesIO(base64.b64decode(bundle["image/png"]))))
+    np.testing.assert_array_equal(png, np.asarray(ui.canvas.buffer_rgba())[..., :3])
 
 
-def test_interactive_true_without_ipympl(monkeypatch):
+def test_interactive_true_without_anywidget(monkeypatch):
     import lecture_splines.widgets._core as core
 
-    monkeypatch.setattr(core, "ipympl_available", lambda: False)
-    with pytest.raises(ValueError, match="needs ipympl"):
+    monkeypatch.setattr(core, "interactive_available", lambda: False)
+    with pytest.raises(ValueError, match="needs anywidget"):
         catmull_rom_ui(interactive=True)
     assert catmull_rom_ui().interactive is False  # default falls back to static
 
@@ -1315,7 +1391,7 @@ def test_widget_artists_use_the_course_style():
 
 @pytest.mark.parametrize("interactive", MODES)
 def test_layout_stays_fixed_after_savefig_under_the_course_style(interactive):
-    """Displaying an ipympl canvas calls savefig, which restores the figure's layout
+    """savefig (a student's own, or a display that calls it) restores the figure's layout
     engine; under style.use() (constrained layout) a figure without an engine of its
     own would then be re-laid out and the browser's pixel mapping would be wrong."""
     import io
@@ -1331,7 +1407,7 @@ def test_layout_stays_fixed_after_savefig_under_the_course_style(interactive):
         px = ui.points_px()
         ui.fig.savefig(io.BytesIO(), format="png")
         if interactive:
-            ui.canvas._repr_mimebundle_()
+            ui.canvas.view._repr_mimebundle_()
         ui.controls["tau"].value = 0.7
         ui.update(full=True)
         assert ui.ax.get_position().bounds == box

@@ -22,7 +22,7 @@ def _tidy_outputs(cell) -> None:
 
     Widget state is not stored, so a stored widget view points at a model that does
     not exist (and gets a new id on every run); without it a static renderer shows
-    the output's static fallback (ipympl's PNG), which is what it can show anyway.
+    the output's static fallback (the demo figure's PNG), which is what it can show anyway.
     """
     tidy = []
     for out in cell.get("outputs", []):

@@ -14,7 +14,7 @@ conventions"):
   per notebook; such a cell is never collapsed): every other code cell (collapsed with
   ``jupyter.source_hidden``, or set-up code for a reader, ``slide_type == "skip"``) shows
   its outputs only;
-- a demo's static figure (the stored ``image/png`` of the ipympl canvas) instead of
+- a demo's static figure (the stored ``image/png`` of the figure widget) instead of
   live controls: widget views and the text reprs of widgets (``VBox(children=...``)
   are dropped.
 
@@ -55,7 +55,7 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 # (file:// pages may not load web fonts), and no request ever leaves the machine.
 ORIGIN = "http://handout.invalid"
 
-# The text repr of an ipywidgets / ipympl widget: ``VBox(children=(...``, ``Canvas(...``.
+# The text repr of a widget: ``VBox(children=(...``, ``Figure(800x520)`` (the demos' figure).
 _WIDGET_REPR = re.compile(
     r"^(VBox|HBox|Box|GridBox|Tab|Accordion|Stack|Output|HTML|HTMLMath|Label|Button|"
     r"\w*Slider|\w*Text|Dropdown|ToggleButtons?|Checkbox|RadioButtons|SelectMultiple|"
@@ -100,7 +100,7 @@ def _handout_outputs(outputs):
                 continue
             data.pop(WIDGET_VIEW, None)
             if "image/png" in data:
-                # ipympl's static fallback: the PNG, not its HTML wrapper or Canvas(...) repr.
+                # the figure's static fallback: the PNG, not an HTML wrapper or the text repr.
                 for mime in ("text/html", "text/plain"):
                     data.pop(mime, None)
             if not data:

@@ -21,12 +21,12 @@ curve before the last edit is drawn dotted, so a drag shows what one point contr
 (a few segments of a Catmull-Rom curve, all of a natural spline or an interpolating
 B-spline). Colours and line styles are :mod:`lecture_splines.style`'s.
 
-Points are dragged with the mouse when ipympl is installed (no ``%matplotlib
-widget`` needed; the figure gets its own ipympl canvas), else the figure is a
+Points are dragged with the mouse when anywidget is installed (no ``%matplotlib
+widget`` needed; the figure gets its own canvas widget), else the figure is a
 static PNG re-rendered after every change. Tests: ``tests/test_widgets.py``
 (headless), the browser tests (real JupyterLab).
 """
-from ._core import PointEditor, ipympl_available
+from ._core import PointEditor, interactive_available
 from ._catmull_rom import CatmullRomUI, catmull_rom_ui
 from ._natural import NaturalSplineUI, natural_spline_ui
 from ._bspline import BSplineInterpolationUI, bspline_interpolation_ui
@@ -50,7 +50,7 @@ __all__ = [
     "catmull_rom_ui",
     "clamped_slopes",
     "end_conditions_ui",
-    "ipympl_available",
+    "interactive_available",
     "natural_spline_ui",
     "pia_ui",
     "sample_nodes",

@@ -181,7 +181,7 @@ def beyond_curves_ui(*, points=None, tau=0.5, ends="lecture", alpha=0.5, tcb=(0,
     show_previous : bool
         Also draw the Catmull-Rom curve as it was before the last edit.
     interactive : bool or None
-        None: ipympl canvas if ipympl imports, else a static PNG.
+        None: the interactive canvas if anywidget imports, else a static PNG.
 
     Returns
     -------

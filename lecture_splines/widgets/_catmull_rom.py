@@ -72,7 +72,7 @@ def catmull_rom_ui(*, points=None, tau=0.5, ends="lecture", show_tangents=False,
                    interactive=None, figsize=None, dpi=None):
     """Interactive Catmull-Rom curve (lecture: "Krzywe sklejane Catmulla-Roma").
 
-    Drag the data points (ipympl), add/remove points, move the tension τ from −0.5
+    Drag the data points, add/remove points, move the tension τ from −0.5
     to 1.5 (0: the curve stops at every point; above 1: overshoot and loops) and
     pick the end rule (``lecture``, ``closed``, ``reflected``).
 
@@ -88,7 +88,7 @@ def catmull_rom_ui(*, points=None, tau=0.5, ends="lecture", show_tangents=False,
         Also draw the curve as it was before the last edit (drag, add, remove):
         moving one point changes at most four segments (local control).
     interactive : bool or None
-        None: ipympl canvas if ipympl imports, else a static PNG.
+        None: the interactive canvas if anywidget imports, else a static PNG.
 
     Returns
     -------

@@ -11,25 +11,25 @@ Why it feels instant
       artists. The artists that change are *animated* (left out of the normal
       draw), so after the first full draw a change restores the cached background
       and draws just those artists (blitting, ~1-3 ms instead of ~30 ms).
-    * With ipympl the canvas is told to draw right away (``canvas.draw`` /
-      ``canvas.blit`` push the new image to the browser) instead of
-      ``draw_idle``, which costs an extra browser -> kernel round trip.
+    * The interactive canvas (:mod:`._figure`) sends every drawn or blitted frame
+      to the browser at once, as raw pixels: no PNG is encoded in the kernel or
+      decoded in the browser, and there is no draw_idle round trip.
     * A full draw happens only when something in the background changes (axes
       limits, legend); limits stay fixed while dragging, so the browser's
       pixel -> data mapping stays valid. When only the view of the main axes
       changes, that axes alone is drawn again over a cached image of the rest.
-    * Mouse moves are coalesced: in the kernel's event loop a move only moves the
-      point and schedules one redraw, so moves that arrive while a frame is being
-      made are drawn together, never queued up behind each other.
+    * Mouse moves are coalesced in the browser: it sends the next move only when
+      the kernel has answered the previous one (keeping just the latest position
+      meanwhile), so moves never queue up behind a slow frame.
 
 Interactive or static
-    ``interactive=None`` (default) uses ipympl's ``Canvas`` when ipympl imports
-    (without ``matplotlib.use``: the notebook may stay ``%matplotlib inline``);
-    displayed without a frontend (nbconvert, nbclient) that canvas stores the
-    figure as a PNG, so static renders still show it. ``interactive=False`` (or no
-    ipympl) uses a plain Agg canvas and shows a PNG through a display handle that
-    is re-rendered after every change; the controls still work, dragging needs
-    ipympl.
+    ``interactive=None`` (default) uses the toolkit's own canvas widget
+    (:class:`._figure.FrameCanvas`, an anywidget) when anywidget imports (without
+    ``matplotlib.use``: the notebook may stay ``%matplotlib inline``); displayed
+    without a front end (nbconvert, nbclient) it stores the figure as a PNG, so
+    static renders still show it. ``interactive=False`` (or no anywidget) uses a
+    plain Agg canvas and shows a PNG through a display handle that is re-rendered
+    after every change; the controls still work, dragging needs the widget.
 
 The previous curve (local versus global control)
     Every demo has a checkbox ``previous`` (``.ls-toggle-previous``, off by
@@ -60,8 +60,6 @@ DOM contract (tested in a real browser by tests/browser/)
 from __future__ import annotations
 
 import html
-import sys
-import io
 import json
 
 import ipywidgets as w
@@ -73,10 +71,11 @@ from matplotlib.lines import Line2D
 
 from .. import style
 from .._validate import as_points, as_real_array
+from ._figure import FrameCanvas, interactive_available, png_bytes
 from ..i18n import gettext as _
 from ..i18n import ngettext
 
-__all__ = ["PointEditor", "FIGSIZE", "DPI", "ipympl_available"]
+__all__ = ["PointEditor", "FIGSIZE", "DPI", "interactive_available"]
 
 FIGSIZE = (8.0, 5.2)  # inches; 800 x 520 CSS pixels at DPI (fits a 1280 x 720 slide)
 DPI = 100
@@ -84,93 +83,6 @@ PICK_RADIUS = 12  # CSS pixels around a point that grab it
 #: Fixed margins (figure fractions): room for two legend rows of 12 pt text on top.
 MARGINS = dict(left=0.095, right=0.97, bottom=0.085, top=0.84)
 LEGEND_COLUMNS = 4
-
-
-def ipympl_available() -> bool:
-    try:
-        import ipympl.backend_nbagg  # noqa: F401
-    except Exception:  # not installed, or broken without IPython
-        return False
-    return True
-
-
-def _canvas_class():
-    from ipympl.backend_nbagg import Canvas
-    from PIL import Image as PILImage
-
-    class FastCanvas(Canvas):
-        """ipympl's Canvas with a faster PNG encoder for the frames it sends.
-
-        Two changes to matplotlib's ``FigureCanvasWebAggCore.get_diff_image`` (3.11):
-
-        - every frame is a full frame. ipympl's front end starts loading a new frame
-          before the previous one is drawn and drops frames that arrive meanwhile;
-          with "diff" frames (only the changed pixels) a dropped frame leaves stale
-          curves on the canvas for good (seen in the browser tests after drags). A
-          dropped full frame is harmless: the next one replaces the whole image.
-        - ``compress_level=1``: the PNG goes over a local websocket, and level 1
-          encodes an 800x520 frame about twice as fast as the default level 6.
-        """
-
-        def get_diff_image(self):
-            if not self._png_is_old:
-                return None
-            pixels = np.asarray(self.get_renderer().buffer_rgba())
-            buff = pixels.view(np.uint32).squeeze(2)
-            self.set_image_mode("full")
-            # ipympl reads _last_buff for the static PNG it stores with the notebook.
-            self._last_buff = buff.copy()
-            self._force_full = False
-            self._png_is_old = False
-            data = buff.view(dtype=np.uint8).reshape((*buff.shape, 4))
-            with io.BytesIO() as png:
-                PILImage.fromarray(data).save(png, format="png", compress_level=1)
-                return png.getvalue()
-
-    return FastCanvas
-
-
-def _interactive_canvas(fig):
-    """An ipympl Canvas for ``fig``, quiet: no toolbar, header, footer or resizing."""
-    import warnings
-
-    from ipympl.backend_nbagg import FigureManager
-
-    canvas = _canvas_class()(fig)
-    # ipympl's manager (its frontend view needs the Toolbar widget it makes, even
-    # hidden); the Toolbar's constructor trips a traitlets deprecation warning.
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)
-        manager = FigureManager(canvas, 0)
-    # matplotlib's default key bindings ('l' log scale, 'g' grid, 's' save...) would
-    # change the figure behind the toolkit's back.
-    if getattr(manager, "key_press_handler_id", None) is not None:
-        canvas.mpl_disconnect(manager.key_press_handler_id)
-    canvas.toolbar_visible = False
-    canvas.header_visible = False
-    canvas.footer_visible = False
-    canvas.resizable = False
-    canvas.capture_scroll = False
-    return canvas
-
-
-def _in_kernel() -> bool:
-    """True in a notebook: an IPython kernel runs in this process."""
-    kernelbase = sys.modules.get("ipykernel.kernelbase")
-    return kernelbase is not None and kernelbase.Kernel.initialized()
-
-
-def _running_loop():
-    """The kernel's asyncio loop when called from it (in a notebook), or None: outside a
-    kernel (a script, the tests, another library's loop) every move is drawn at once."""
-    import asyncio
-
-    if not _in_kernel():
-        return None
-    try:
-        return asyncio.get_running_loop()
-    except RuntimeError:
-        return None
 
 
 def _html_text(text: str) -> str:
@@ -192,7 +104,7 @@ class PointEditor:
     points : ndarray (m, 2), the current data points (a copy)
     fig, ax : the figure and the axes holding the draggable points
     artists : dict name -> artist whose data the tests check
-    interactive : bool, True when the canvas is ipympl's
+    interactive : bool, True when the canvas is the interactive widget's
     """
 
     title = "points"
@@ -217,17 +129,16 @@ class PointEditor:
         self._dynamic = []  # animated artists, drawn by blitting
         self._curves = {}  # name -> (artist, shown() -> bool); hidden when invalid
         self._background = None
-        self._without_view = None  # (key, pixels): the figure without self.ax (see _redraw_view)
+        self._without = {}  # axes ids -> (key, pixels): the figure without those axes (see _redraw_axes)
         self._drawing_without = False
-        self._motion_pending = False  # a redraw for the latest mouse move is scheduled
         self._drag_index = None
         self._suspend = 0  # >0 while the toolkit itself sets control values
         self._handle = None  # static display handle
         self.state = None
         self.valid = False
-        self.interactive = ipympl_available() if interactive is None else bool(interactive)
-        if self.interactive and not ipympl_available():
-            raise ValueError("interactive=True needs ipympl, which does not import here")
+        self.interactive = interactive_available() if interactive is None else bool(interactive)
+        if self.interactive and not interactive_available():
+            raise ValueError("interactive=True needs anywidget, which does not import here")
 
         with style.context():  # fonts and tick sizes are fixed when the artists are made
             self._make_figure(figsize, dpi)
@@ -244,13 +155,15 @@ class PointEditor:
 
     def _make_figure(self, figsize, dpi):
         # A layout engine that does nothing, so the pixel mapping stays fixed. Not
-        # layout=None / "none": savefig (ipympl's static PNG when the canvas is
-        # displayed) restores a None engine as the rcParams default, which is
-        # constrained layout under lecture_splines.style.
+        # layout=None / "none": savefig (a student's own ``ui.fig.savefig``) restores
+        # a None engine as the rcParams default, which is constrained layout under
+        # lecture_splines.style.
         self.fig = Figure(figsize=figsize, dpi=dpi,
                           layout=PlaceHolderLayoutEngine(adjust_compatible=True, colorbar_gridspec=True))
         if self.interactive:
-            self.canvas = _interactive_canvas(self.fig)
+            self.canvas = FrameCanvas(self.fig)
+            # the browser's device pixel ratio changed the dpi: draw everything again
+            self.canvas.on_ratio = lambda: self.update(full=True)
         else:
             self.canvas = FigureCanvasAgg(self.fig)
         if self.height_ratios:
@@ -477,12 +390,16 @@ class PointEditor:
         self._set_view()
         self.update(full=True)
 
-    def update(self, full=False, rescale=True, legend=False):
+    def update(self, full=False, rescale=True, legend=False, readouts=True):
         """Recompute from the points and controls, redraw, then refresh the caption.
 
         ``full`` forces a full draw (else only the animated artists are redrawn),
         ``rescale`` lets the view grow when a point left it, ``legend`` rebuilds
         the legend (after the artists' visibility is set, which it copies).
+        ``readouts=False`` (mouse moves while dragging) leaves the caption and the
+        geometry as they are until the release: each of their changes costs the
+        browser a layout of the whole notebook page (milliseconds per move). The
+        message line is always set (it is sent only when its text changes).
         """
         self._points_line.set_data(self._points[:, 0], self._points[:, 1])
         view = False  # the view of self.ax changed (its axes must be drawn again)
@@ -508,18 +425,25 @@ class PointEditor:
                 artist.set_visible(bool(shown()))
         if legend:
             self._legend()
-        full = self._after_apply() or full or legend
-        if view and not full:
-            self._redraw_view()
+        after = self._after_apply()
+        changed = [self.ax] if view else []  # axes whose own view changed
+        if isinstance(after, (list, tuple)):
+            changed += [a for a in after if a not in changed]
+            after = False
+        full = bool(after) or full or legend
+        if changed and not full:
+            self._redraw_axes(changed)
         else:
-            self._redraw(full or view)
-        self._update_geometry()
+            self._redraw(full)
+        if readouts:
+            self._update_geometry()
         self._message_widget.value = (
             "" if not self.message
             else f'<span style="color:#b00020">&#9888; {_html_text(self.message)}</span>'
         )
         # Last: a browser test waits for the caption, which must mean "figure ready".
-        self.caption.value = _html_text(self.caption_text())
+        if readouts:
+            self.caption.value = _html_text(self.caption_text())
 
     def caption_text(self) -> str:
         parts = list(self._caption_parts())
@@ -585,8 +509,9 @@ class PointEditor:
         self.artists["previous"].set_data(x, y)
         self._previous_key = key
 
-    def _after_apply(self) -> bool:
-        """Hook after the artists are set; True asks for a full draw (background changed)."""
+    def _after_apply(self):
+        """Hook after the artists are set: True asks for a full draw (background changed),
+        a list of axes asks to draw just those again (their limits changed), False nothing."""
         return False
 
     def _check_finite(self, state):
@@ -620,42 +545,49 @@ class PointEditor:
     def _on_draw(self, event):
         if self.canvas.is_saving() or self._drawing_without:  # savefig draws animated artists itself
             return
-        self._without_view = None  # a full draw: whatever else changed, that image is stale
+        self._without = {}  # a full draw: whatever else changed, those images are stale
         self._background = self.canvas.copy_from_bbox(self.fig.bbox)
         for artist in self._dynamic:
             self.fig.draw_artist(artist)
 
-    def _static_key(self):
-        """Everything of the static image outside ``self.ax`` that an update can change:
-        the other axes' limits, positions and visibility, ``self.ax``'s position, the
-        legends. (Anything else that changes it asks for a full draw, which drops the
-        cached image.)"""
+    def _static_key(self, changed):
+        """Everything of the static image outside the axes ``changed`` that an update can
+        change: the other axes' limits, positions and visibility, the positions of
+        ``changed``, the legends. (Anything else that changes it asks for a full draw,
+        which drops the cached images.)"""
         others = tuple((a.get_xlim(), a.get_ylim(), a.get_position().bounds, a.get_visible())
-                       for a in self.fig.axes if a is not self.ax)
-        return others, self.ax.get_position().bounds, tuple(map(id, self.fig.legends))
+                       for a in self.fig.axes if a not in changed)
+        return others, tuple(a.get_position().bounds for a in changed), tuple(map(id, self.fig.legends))
 
-    def _redraw_view(self):
-        """Only the view of ``self.ax`` changed (new limits): draw that axes again on the
-        cached image of the rest of the figure, instead of the whole figure (the other
-        panel and the legend are most of a full draw's text rendering). The result is
-        the full draw's, pixel for pixel (tested): ``self.ax`` overlaps nothing else,
-        so the order in which the parts are drawn does not matter."""
-        key = self._static_key()
-        if self._background is None or self._without_view is None or self._without_view[0] != key:
-            # the rest of the figure on its own, once (then each view change reuses it)
+    def _redraw_axes(self, changed):
+        """Only the limits of the axes ``changed`` changed (a refitted view, a rescaled
+        lower panel): draw those axes again on a cached image of the rest of the figure,
+        instead of the whole figure (the other panels and the legend are most of a full
+        draw's text rendering). The result is the full draw's, pixel for pixel (tested):
+        the axes overlap nothing else, so the order in which the parts are drawn does
+        not matter."""
+        key = self._static_key(changed)
+        ids = tuple(sorted(id(a) for a in changed))
+        cached = self._without.get(ids)
+        if self._background is None or cached is None or cached[0] != key:
+            # the rest of the figure on its own, once (then each such change reuses it)
             renderer = self.canvas.get_renderer()
-            visible = self.ax.get_visible()
+            visible = [a.get_visible() for a in changed]
             self._drawing_without = True
             try:
-                self.ax.set_visible(False)
+                for a in changed:
+                    a.set_visible(False)
                 renderer.clear()
                 self.fig.draw(renderer)
             finally:
-                self.ax.set_visible(visible)
+                for a, v in zip(changed, visible):
+                    a.set_visible(v)
                 self._drawing_without = False
-            self._without_view = (key, self.canvas.copy_from_bbox(self.fig.bbox))
-        self.canvas.restore_region(self._without_view[1])
-        self.fig.draw_artist(self.ax)  # (its animated artists are left out, as in a full draw)
+            cached = self._without[ids] = (key, self.canvas.copy_from_bbox(self.fig.bbox))
+        self.canvas.restore_region(cached[1])
+        for a in changed:
+            if a.get_visible():
+                self.fig.draw_artist(a)  # (its animated artists are left out, as in a full draw)
         self._background = self.canvas.copy_from_bbox(self.fig.bbox)
         self._redraw(False)
 
@@ -666,7 +598,7 @@ class PointEditor:
             self.canvas.restore_region(self._background)
             for artist in self._dynamic:
                 self.fig.draw_artist(artist)
-            self.canvas.blit(self.fig.bbox)  # ipympl: sends the changed pixels now
+            self.canvas.blit(self.fig.bbox)  # the interactive canvas sends the frame now
         if not self.interactive and self._handle is not None:
             from IPython.display import Image
 
@@ -674,12 +606,7 @@ class PointEditor:
 
     def png(self) -> bytes:
         """The canvas as it is now, as PNG bytes (what the static display shows)."""
-        from PIL import Image as PILImage
-
-        buf = np.asarray(self.canvas.buffer_rgba())
-        with io.BytesIO() as out:
-            PILImage.fromarray(buf[..., :3]).save(out, format="png")
-            return out.getvalue()
+        return png_bytes(self.canvas)
 
     def _device_ratio(self):
         return float(getattr(self.canvas, "device_pixel_ratio", 1.0) or 1.0)
@@ -724,30 +651,16 @@ class PointEditor:
             self._add_at(self._event_xy(event))
 
     def _on_motion(self, event):
-        # ipympl throttles moves and may deliver the last one after the release:
-        # moves with nothing grabbed are ignored.
+        # Moves with nothing grabbed (a late one after the release) are ignored. The
+        # browser sends the next move only after this one's frame (see _figure.py),
+        # so every move is drawn at once and none waits behind another.
         if self._drag_index is None or event.x is None:
             return
         self._move(self._drag_index, self._event_xy(event))
-        loop = _running_loop()
-        if loop is None:  # (no event loop: called directly, as in the tests)
-            self.update(rescale=False)  # limits stay fixed while dragging
-        elif not self._motion_pending:
-            # Coalesce: the point moves now, the figure is redrawn once the kernel has
-            # taken the moves already waiting (a slow frame must not queue up a backlog
-            # that the release then waits behind); one redraw shows the latest position.
-            self._motion_pending = True
-            loop.call_soon(self._flush_motion)
-
-    def _flush_motion(self):
-        if not self._motion_pending:
-            return
-        self._motion_pending = False
-        if self._drag_index is not None:  # (else the release has drawn the final state)
-            self.update(rescale=False)
+        # limits stay fixed while dragging; the caption and geometry follow at the release
+        self.update(rescale=False, readouts=False)
 
     def _on_release(self, event):
-        self._motion_pending = False
         if self._drag_index is None:
             return
         i, self._drag_index = self._drag_index, None
@@ -795,9 +708,9 @@ class PointEditor:
 
         display(self._top)
         if self.interactive:
-            # Displayed on its own, not inside a Box: keeps ipympl's static PNG for
-            # renders without a frontend.
-            display(self.canvas)
+            # Displayed on its own, not inside a Box: its bundle's PNG is the static
+            # figure of renders without a front end.
+            display(self.canvas.view)
         else:
             self._handle = display(Image(data=self.png(), format="png"), display_id=True)
         display(self._bottom)

@@ -253,7 +253,8 @@ class NaturalSplineUI(PointEditor):
 
     def _after_apply(self):
         """Move the shades; rescale the lower axes when its curves leave it or shrink
-        below a quarter of it. True when the background changed (full draw)."""
+        below a quarter of it. True when the background changed (full draw), the lower
+        axes alone when only its limits did (it is drawn again on its own)."""
         lo, hi = self.ax.get_xlim()
         show = self.valid and self.controls["beyond"].value
         bounds = [(lo, 0, max(self.state.a - lo, 0), 1), (self.state.b, 0, max(hi - self.state.b, 0), 1)] if self.valid else [None, None]
@@ -265,7 +266,9 @@ class NaturalSplineUI(PointEditor):
             if show and patch.get_bbox().bounds != bound:
                 patch.set_bounds(*bound)
                 changed = True
-        return self._rescale_lower() or changed
+        if changed:
+            return True
+        return [self.axes[1]] if self._rescale_lower() else False
 
     def _rescale_lower(self):
         """Symmetric limits [-L, L] for the lower axes (f - S, S', S'' swing around 0):

@@ -2,14 +2,14 @@
 
 Used by tests/browser (pytest fixtures in conftest.py) and benchmarks/bench_browser.py.
 Facts behind the choices here: /work/shared/notes/jupyter-testing.md ("JupyterLab in a
-real browser", "ipympl ... measured here").
+real browser"). The demos' figure is lecture_splines/widgets/_figure.js (raw frames).
 
 The DOM contract of the widget toolkit (lecture_splines/widgets/):
 ``.ls-caption`` names every control's value, ``.ls-message``, sliders
 ``.ls-slider-<name>``, a hidden ``.ls-geometry`` HTML widget with JSON
 ``{"canvas": [w, h], "points_px": [[x, y], ...]}`` (canvas CSS pixels, origin top-left),
-and the ipympl canvas ``.jupyter-matplotlib-canvas-div`` (image on the first canvas,
-mouse events on the second).
+and the figure ``.ls-figure`` (lecture_splines/widgets/_figure.js: the image on the
+first canvas, mouse events on the second).
 """
 from __future__ import annotations
 
@@ -451,7 +451,7 @@ class Notebook:
     def wait_ui(self, timeout: float = 60) -> None:
         cell = self.ui_cell
         cell.wait_for(state="attached", timeout=timeout * 1000)
-        cell.locator(".jupyter-matplotlib-canvas-div canvas").nth(1).wait_for(state="visible", timeout=timeout * 1000)
+        cell.locator(".ls-figure canvas").nth(1).wait_for(state="visible", timeout=timeout * 1000)
         # The first image has arrived when the image canvas is not blank.
         self.page.wait_for_function(
             JS_HELPERS + "() => { const c = lsImageCanvas(); return c && c.width > 0 && !lsBlank(c); }",
@@ -484,7 +484,7 @@ class Notebook:
         return self.slider(name).locator(".widget-readout").first.inner_text().strip()
 
     def image_hash(self) -> int:
-        """Hash of the pixels of ipympl's image canvas (changes iff the image changes)."""
+        """Hash of the pixels of the figure's image canvas (changes iff the image changes)."""
         return self.page.evaluate(JS_HELPERS + "() => lsHash(lsImageCanvas())")
 
     def wait_image_not(self, old_hash: int, timeout: float = UPDATE_TIMEOUT) -> int:
@@ -517,11 +517,11 @@ class Notebook:
         return key
 
     def top_canvas_box(self) -> dict:
-        canvas = self.ui_cell.locator(".jupyter-matplotlib-canvas-div canvas").nth(1)
+        canvas = self.ui_cell.locator(".ls-figure canvas").nth(1)
         canvas.scroll_into_view_if_needed()
         box = canvas.bounding_box()
         if box is None:
-            raise RuntimeError("the ipympl top canvas has no bounding box (not visible)")
+            raise RuntimeError("the figure's mouse canvas has no bounding box (not visible)")
         return box
 
     def to_page(self, geometry: dict, xy) -> tuple[float, float]:
@@ -598,7 +598,7 @@ def image_mismatch(a, b) -> float:
 
 
 # In-page helpers. The demo cell is the last code cell holding a caption; its image
-# canvas is the first canvas of its ipympl canvas div.
+# canvas is the first canvas of its .ls-figure div.
 JS_HELPERS = f"const PANEL = '{PANEL}';" + r"""
 const lsUiCell = () => {
   const cells = [...document.querySelectorAll(PANEL + ' .jp-CodeCell')]
@@ -607,7 +607,7 @@ const lsUiCell = () => {
 };
 const lsImageCanvas = () => {
   const cell = lsUiCell();
-  return cell ? cell.querySelector('.jupyter-matplotlib-canvas-div canvas') : null;
+  return cell ? cell.querySelector('.ls-figure canvas') : null;
 };
 const lsHash = (canvas) => {
   if (!canvas || !canvas.width || !canvas.height) return 0;
@@ -669,8 +669,8 @@ _PROBLEMS_JS = JS_HELPERS + r"""() => {
 
 # --------------------------------------------------------------------------- latency probes
 #
-# A probe wraps drawImage of the image canvas's 2D context (ipympl's view draws each new
-# frame with clearRect + drawImage) and records [t, hash] after every draw, with t from
+# A probe wraps drawImage of the image canvas's 2D context (the figure's view draws each new
+# frame with one drawImage) and records [t, hash] after every draw, with t from
 # performance.now(). The start time is taken in the page too: the keydown on the slider
 # handle or the mouseup on the top canvas (capture listeners on window).
 

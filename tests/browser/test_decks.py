@@ -20,7 +20,7 @@ import pytest
 
 import lab
 from conftest import SCREENSHOTS, screenshot_if_failed
-from test_notebooks_in_browser import _assert_browser_shows_kernel_figure, _drag_vector, _wait_point_at, _within
+from test_notebooks_in_browser import _assert_browser_shows_kernel_figure, _drag_and_wait, _drag_vector, _within
 
 pytestmark = pytest.mark.browser
 
@@ -122,9 +122,8 @@ def test_deck_reaches_the_demo_and_it_is_live(lab_server, deck_page, name, reque
 
     # A drag of data point 1.
     geometry, image = nb.geometry(), nb.image_hash()
-    start, target = nb.drag(1, *_drag_vector(geometry, 1))
-    what = f"dragging point 1 from {start} to {target} (canvas px) in the deck"
-    _within(f"the kernel to see point 1 at the release position after {what}", _wait_point_at, nb, 1, start, target)
+    _, _, what = _drag_and_wait(nb, 1, *_drag_vector(geometry, 1))
+    what += " in the deck"
     _within(f"the figure to change after {what}", nb.wait_image_not, image)
     _assert_browser_shows_kernel_figure(nb, what)
     assert deck.presenting() and deck.demo_on_slide(), "the deck left the demo's slide during the demo"

@@ -58,8 +58,8 @@ def _drag_vector(geometry, index):
 def _assert_browser_shows_kernel_figure(nb, after):
     """The canvas in the browser equals the kernel's Agg buffer, pixel for pixel.
 
-    Catches frames lost on the way (ipympl sends diff frames; a lost one leaves stale
-    curves and points on the canvas while every caption and geometry is right)."""
+    Catches frames lost or garbled on the way (a lost one leaves stale curves and points
+    on the canvas while every caption and geometry is right)."""
     _within(f"the canvas to settle after {after}", nb.wait_image_quiet)
     kernel, shown = nb.kernel_image(), nb.browser_image()
     mismatch = lab.image_mismatch(kernel, shown)
@@ -87,22 +87,45 @@ def _within(what, wait, *args):
         pytest.fail(f"timed out ({lab.UPDATE_TIMEOUT} s) waiting for {what}", pytrace=False)
 
 
-def _wait_point_at(nb, index, start, target):
-    """Wait until the kernel's point ``index`` is at the release position.
+def _to_data(nb, points_px):
+    """Canvas CSS pixels (origin top-left) -> data coordinates under the kernel's view now."""
+    import ast
 
-    A topic may constrain a drag (the natural spline moves only y by default): each
-    coordinate must be at the target or unchanged, and at least one at the target."""
-    nb.page.wait_for_function(
-        lab.JS_HELPERS
-        + "([i, s, t, tol]) => { const g = lsUiCell().querySelector('.ls-geometry');"
-        " const p = JSON.parse(g.textContent).points_px[i];"
-        " const at = [0, 1].map(k => Math.abs(p[k] - t[k]) <= tol);"
-        " const kept = [0, 1].map(k => Math.abs(p[k] - s[k]) <= tol);"
-        " return (at[0] || kept[0]) && (at[1] || kept[1]) && (at[0] || at[1]); }",
-        arg=[index, start, target, DRAG_TOLERANCE_PX],
-        timeout=lab.UPDATE_TIMEOUT * 1000,
-        polling=50,
-    )
+    pts = ", ".join(f"({x!r}, {y!r})" for x, y in points_px)
+    expr = (f"(lambda r: ui.ax.transData.inverted().transform("
+            f"[(x * r, ui.fig.bbox.height - y * r) for x, y in [{pts}]]).tolist())(ui._device_ratio())")
+    return ast.literal_eval(nb.server.kernel_eval(nb.name, expr))
+
+
+def _drag_and_wait(nb, index, dx, dy, steps=8):
+    """Drag point ``index`` by (dx, dy) canvas px; wait until the kernel has the release.
+
+    Checked in data coordinates, mapped under the view the drag happened in (the view
+    stays fixed while a point is dragged; 03 refits it at the release, which moves every
+    point's pixels). A topic may constrain a drag (the natural spline moves only y by
+    default): each coordinate must be at the target or unchanged, and at least one at
+    the target, to within DRAG_TOLERANCE_PX. Returns (start, target) in canvas px."""
+    import ast
+    import time
+
+    start = nb.geometry()["points_px"][index]
+    target = [start[0] + dx, start[1] + dy]
+    s, t, t_tol = _to_data(nb, [start, target, [target[0] + DRAG_TOLERANCE_PX, target[1] - DRAG_TOLERANCE_PX]])
+    tol = [abs(t_tol[k] - t[k]) for k in (0, 1)]
+    nb.drag(index, dx, dy, steps=steps)
+    deadline = time.monotonic() + lab.UPDATE_TIMEOUT
+    what = f"dragging point {index} from {start} to {target} (canvas px) in {steps} moves"
+    while True:
+        p, dragging = ast.literal_eval(nb.server.kernel_eval(nb.name, f"(ui.points[{index}].tolist(), ui._drag_index)"))
+        at = [abs(p[k] - t[k]) <= tol[k] for k in (0, 1)]
+        kept = [abs(p[k] - s[k]) <= tol[k] for k in (0, 1)]
+        if dragging is None and all(a or k for a, k in zip(at, kept)) and any(at):
+            return start, target, what
+        if time.monotonic() > deadline:
+            pytest.fail(f"timed out ({lab.UPDATE_TIMEOUT} s) waiting for the kernel to see point {index} at the "
+                        f"release position after {what}: it is at {p} (data), the target {t}, the start {s}",
+                        pytrace=False)
+        time.sleep(0.1)
 
 
 @pytest.mark.parametrize("name", lab.TOPIC_NOTEBOOKS)
@@ -124,7 +147,7 @@ def test_notebook_runs_and_its_demo_responds(lab_server, page, name):
         nb.wait_ui()
     except PlaywrightTimeout:
         pytest.fail(
-            "the demo's ipympl canvas showed no image within 60 s; "
+            "the demo's figure showed no image within 60 s; "
             f"problems: {nb.problems()}; console errors: {page.lab_console[-10:]}",
             pytrace=False,
         )
@@ -142,9 +165,7 @@ def test_notebook_runs_and_its_demo_responds(lab_server, page, name):
 
     geometry, image, valid = nb.geometry(), nb.image_hash(), nb.message() == ""
     point0 = lab_server.kernel_eval(name, "ui.points[0].tolist()")
-    start, target = nb.drag(1, *_drag_vector(geometry, 1))
-    what = f"dragging point 1 from {start} to {target} (canvas px)"
-    _within(f"the kernel to see point 1 at the release position after {what}", _wait_point_at, nb, 1, start, target)
+    start, target, what = _drag_and_wait(nb, 1, *_drag_vector(geometry, 1))
     _within(f"the figure to change after {what}", nb.wait_image_not, image)
     # (in data coordinates: a demo whose view is fitted at every edit, 03's, moves the
     # pixels of every point when the view changes)
@@ -158,8 +179,6 @@ def test_notebook_runs_and_its_demo_responds(lab_server, page, name):
 
     # A slower drag back (more mouse moves, as a student's hand makes).
     back = nb.geometry()["points_px"][1]
-    start, target = nb.drag(1, start[0] - back[0], start[1] - back[1], steps=25)
-    what = f"dragging point 1 back from {start} to {target} in 25 moves"
-    _within(f"the kernel to see point 1 at the release position after {what}", _wait_point_at, nb, 1, start, target)
+    _, _, what = _drag_and_wait(nb, 1, start[0] - back[0], start[1] - back[1], steps=25)
     _assert_browser_shows_kernel_figure(nb, what)
     assert page.lab_errors == [], f"JavaScript errors: {page.lab_errors}"

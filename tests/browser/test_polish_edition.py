@@ -58,7 +58,7 @@ def test_polish_notebook_runs_and_its_demo_speaks_polish(lab_server, page):
 
     heading = nbformat.read(lab.NOTEBOOKS / "pl" / NAME, as_version=4).cells[0].source.splitlines()[0]
     assert polish["title"] == heading.lstrip("# ").strip(), (polish["title"], heading)
-    # (ipympl's own canvas label "Figure 0" is the widget library's, not the lesson's)
+    # (a canvas label such as "Figure 0" would be the widget library's, not the lesson's)
     words = lambda texts: {t for t in texts if sum(ch.isalpha() for ch in t) >= 3  # noqa: E731
                            and not re.fullmatch(r"Figure \d+", t)}
     assert words(polish["labels"]), polish["labels"]
