@@ -129,7 +129,6 @@ class FrameCanvas(FigureCanvasAgg):
         self.view._size = [round(figure.bbox.width), round(figure.bbox.height)]
         self.on_ratio = None
         self._live = False
-        self.frames_sent = 0
 
     # -- frames
     def draw(self):
@@ -145,7 +144,6 @@ class FrameCanvas(FigureCanvasAgg):
         pixels = np.asarray(self.buffer_rgba())
         height, width = pixels.shape[:2]
         self.view.send({"type": "frame", "width": width, "height": height}, list(run_lengths(pixels)))
-        self.frames_sent += 1
 
     # -- messages from the browser
     def _front_end_ready(self, ratio):
