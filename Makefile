@@ -85,8 +85,7 @@ lab: $(LAB_STAMP) ## the students' JupyterLab at the course map, English (instal
 LECTURER_WORKSPACES := $(LAB_STATE)/workspaces-lecturer
 LECTURER_CONFIG := $(LAB_STATE)/config-lecturer
 lab-lecturer: $(TEACH_STAMP) ## the lecturer's JupyterLab: the same, with nbgrader's tools (installs .[teach])
-	$(BIN)/python -m lecture_splines.teaching.lab $(LAB_SETTINGS) $(LECTURER_WORKSPACES)
-	@mkdir -p $(LECTURER_CONFIG)
+	$(BIN)/python -m lecture_splines.teaching.lab $(LAB_SETTINGS) $(LECTURER_WORKSPACES) --lecturer $(LECTURER_CONFIG)
 	JUPYTERLAB_SETTINGS_DIR=$(CURDIR)/$(LAB_SETTINGS) JUPYTERLAB_WORKSPACES_DIR=$(CURDIR)/$(LECTURER_WORKSPACES) \
 	  JUPYTER_CONFIG_DIR=$(CURDIR)/$(LECTURER_CONFIG) \
 	  $(LAB_CMD) --LabApp.default_url=/lab/tree/00_index.ipynb

@@ -6,8 +6,9 @@ tests/browser/lab.py). For each topic notebook, at two screens - a 1280x720 page
 figure has 2.25x the pixels) - Run All, then medians over N actions of
 - slider key press -> the canvas shows its final new image (target <= 50 ms),
 - drag release (mouseup) -> the canvas shows its final new image (target <= 80 ms),
-and one paced drag (a move every 16 ms, as a hand at 60 Hz, for about a second):
-the distinct images drawn while the button is down, per second (target >= 20 fps).
+and one paced drag (a move every 16 ms, as a hand at 60 Hz, for about a second, on the
+clock: see _HAND_JS): the distinct images drawn while the button is down, per second
+(target >= 20 fps).
 Both ends are timed in the page with performance.now(): the keydown / mouseup event and
 the figure's drawImage onto its image canvas (a wrapped drawImage records every frame and
 its pixel hash; the latency ends at the first frame equal to the settled image). The
@@ -125,6 +126,32 @@ def drag_latencies(nb: lab.Notebook, n: int) -> Stats:
     return stats
 
 
+# The paced hand: after a real press, pointer moves at the figure's mouse canvas on the
+# clock - a tick every PACED_MS, the position a function of the time since the press (a
+# hand moving at its own speed) - whatever the page is doing. A real mouse does not wait
+# for the page either: a busy page sees fewer, later moves, not a slower hand. (Playwright's
+# mouse.move waits until the page has handled each move, ~25 ms a move here even on an
+# idle page, so a drag of 60 such moves took 4-5 s and the images/s measured the
+# harness.) Returns the time of the last move.
+_HAND_JS = r"""async ([x0, y0, sx, sy, px, moves, ms]) => {
+  const target = document.elementFromPoint(x0, y0);
+  const t0 = performance.now(), duration = moves * ms;
+  let sent = 0;
+  await new Promise((done) => {
+    const tick = () => {
+      const f = Math.min(1, (performance.now() - t0) / duration), phase = 2 * Math.PI * f;
+      const x = x0 + sx * px * Math.sin(phase / 2), y = y0 + sy * px * (1 - Math.cos(phase)) / 2;
+      target.dispatchEvent(new PointerEvent('pointermove', {clientX: x, clientY: y, pointerId: 1,
+        pointerType: 'mouse', isPrimary: true, buttons: 1, bubbles: true, composed: true}));
+      sent++;
+      if (f < 1) setTimeout(tick, ms); else done();
+    };
+    setTimeout(tick, ms);
+  });
+  return [performance.now(), sent, target.className];
+}"""
+
+
 def paced_drag_fps(nb: lab.Notebook) -> str:
     """Distinct images per second drawn while point 1 is dragged by a paced hand."""
     geo = nb.geometry()
@@ -136,11 +163,8 @@ def paced_drag_fps(nb: lab.Notebook) -> str:
     mouse.move(x0, y0)
     mouse.down()
     t_down = nb.page.evaluate("() => performance.now()")
-    for k in range(1, PACED_MOVES + 1):  # out and back along a small loop
-        phase = 2 * math.pi * k / PACED_MOVES
-        mouse.move(x0 + sx * DRAG_PX * math.sin(phase / 2), y0 + sy * DRAG_PX * (1 - math.cos(phase)) / 2)
-        nb.page.wait_for_timeout(PACED_MS)
-    t_up = nb.page.evaluate("() => performance.now()")
+    # out and back along a small loop, ending where it started (where the real mouse is)
+    t_up, moves, target = nb.page.evaluate(_HAND_JS, [x0, y0, sx, sy, DRAG_PX, PACED_MOVES, PACED_MS])
     mouse.up()
     try:
         lab.settle(nb)
@@ -154,8 +178,10 @@ def paced_drag_fps(nb: lab.Notebook) -> str:
         last = digest
     fps = hashes / max((t_up - t_down) / 1000, 1e-9)
     stale = lab.image_mismatch(nb.kernel_image(), nb.browser_image()) > MAX_MISMATCH
+    if target != "ls-figure-mouse":
+        stale = True  # the moves missed the figure
     status = "MISSED" if fps < FPS_TARGET else "STALE" if stale else "ok"
-    return (f"{fps:7.1f} fps  ({hashes} images in {t_up - t_down:.0f} ms"
+    return (f"{fps:7.1f} fps  ({hashes} images in {t_up - t_down:.0f} ms, {moves} moves"
             f"{', ended stale' if stale else ''})  target >= {FPS_TARGET} fps  {status}")
 
 

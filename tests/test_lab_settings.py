@@ -1,7 +1,9 @@
 """jupyterlab/overrides.json: the lecture room's JupyterLab defaults (make venv installs it).
 
 No news toast or update check on the projector; presentation text sizes while a deck
-is presented (jupyterlab-fonts global styles). Each block is validated against the
+is presented (jupyterlab-fonts global styles); the kernel's busy indicator on the status
+bar, not in the notebook toolbar (there every busy/idle change, two per demo frame, made
+the toolbar re-scan its buttons for focus: ~3 ms each in the page). Each block is validated against the
 plugin's own settings schema as installed, so a renamed setting fails here. That the
 sizes reach the page is checked in tests/browser/test_decks.py.
 """
@@ -16,6 +18,7 @@ OVERRIDES = ROOT / "jupyterlab" / "overrides.json"
 SCHEMAS = Path(sys.prefix) / "share" / "jupyter" / "lab" / "schemas"
 SCHEMA_FILES = {
     "@jupyterlab/apputils-extension:notification": SCHEMAS / "@jupyterlab" / "apputils-extension" / "notification.json",
+    "@jupyterlab/notebook-extension:tracker": SCHEMAS / "@jupyterlab" / "notebook-extension" / "tracker.json",
     "@deathbeds/jupyterlab-fonts:fonts": Path(sys.prefix) / "share" / "jupyter" / "labextensions" / "@deathbeds"
     / "jupyterlab-fonts" / "schemas" / "@deathbeds" / "jupyterlab-fonts" / "fonts.json",
 }
@@ -36,6 +39,11 @@ def test_presentation_sizes():
     px = {k: float(v.removesuffix("px")) for k, v in presenting.items() if k.startswith("--")}
     assert px["--jp-content-font-size1"] >= 20
     assert min(px["--jp-code-font-size"], px["--jp-widgets-font-size"]) >= 17
+
+
+def test_busy_indicator_on_the_status_bar():
+    status = overrides()["@jupyterlab/notebook-extension:tracker"]["kernelStatus"]
+    assert status["showOnStatusBar"] is True and status["showProgress"] is True
 
 
 @pytest.mark.parametrize("plugin", sorted(SCHEMA_FILES))

@@ -70,10 +70,11 @@ def test_the_students_lab_has_no_instructor_tools(target, tmp_path):
     # the very folder JupyterLab reads its config from is written, before it starts
     assert (ROOT / start[start.index("--student") + 1]).resolve() == folder.resolve()
     # what that writes: nbgrader's Lab extension (menu, Create Assignment, Formgrader,
-    # Validate) and its server extensions disabled
+    # Validate) and its server extensions disabled, and the busy favicon
     files = student_config(tmp_path / "cfg")
     page = json.loads((tmp_path / "cfg" / "labconfig" / "page_config.json").read_text())
-    assert page == {"disabledExtensions": {"@jupyter/nbgrader": True}}
+    assert page == {"disabledExtensions": {"@jupyter/nbgrader": True,
+                                           "@jupyterlab/application-extension:faviconbusy": True}}
     server = json.loads((tmp_path / "cfg" / "jupyter_server_config.json").read_text())
     installed = json.loads(
         (Path(sys.prefix) / "etc/jupyter/jupyter_server_config.d/nbgrader.json").read_text())
@@ -85,10 +86,17 @@ def test_the_students_lab_has_no_instructor_tools(target, tmp_path):
     assert (tmp_path / "hub" / "labconfig" / "page_config.json").is_file()
 
 
-def test_the_lecturers_lab_keeps_the_nbgrader_tools():
+def test_the_lecturers_lab_keeps_the_nbgrader_tools(tmp_path):
     start, folder = _config_dir("lab-lecturer")
     assert "--student" not in start
     assert folder != _config_dir("lab")[1]
+    # its own config folder, written before JupyterLab starts: only the busy favicon off
+    assert (ROOT / start[start.index("--lecturer") + 1]).resolve() == folder.resolve()
+    assert main([str(tmp_path / "s"), str(tmp_path / "w"), "--lecturer", str(tmp_path / "cfg")]) == 0
+    page = json.loads((tmp_path / "cfg" / "labconfig" / "page_config.json").read_text())
+    assert page == {"disabledExtensions": {"@jupyterlab/application-extension:faviconbusy": True}}
+    assert not (tmp_path / "cfg" / "jupyter_server_config.json").exists()
+    assert main([str(tmp_path / "s"), str(tmp_path / "w"), "--lecturer", "a", "--student", "b"]) == 2
     assert env_of(lab_lines("lab-lecturer")[1])["JUPYTERLAB_WORKSPACES_DIR"] != \
         env_of(lab_lines("lab")[1])["JUPYTERLAB_WORKSPACES_DIR"]
 
@@ -124,3 +132,15 @@ def test_start_clean_on_a_new_clone_and_on_a_hand_edited_file(tmp_path):
     start_clean(tmp_path / "s", tmp_path / "w")
     assert json.loads(deck.read_text()) == {"active": False}
     assert main([]) == 2
+
+
+def test_the_lecture_rooms_disabled_plugins_exist():
+    """A renamed plugin would be disabled in name only: each id is in the installed lab."""
+    from lecture_splines.teaching.lab import LECTURE_ROOM_DISABLED
+
+    static = Path(sys.prefix) / "share" / "jupyter" / "lab" / "static"
+    if not static.is_dir():
+        pytest.skip(f"no JupyterLab installed in {sys.prefix}")
+    bundles = "".join(p.read_text(encoding="utf-8", errors="replace") for p in static.glob("*.js"))
+    for plugin in LECTURE_ROOM_DISABLED:
+        assert f'id:"{plugin}"' in bundles, f"{plugin}: no such plugin in this JupyterLab"

@@ -376,17 +376,25 @@ def test_figure_widget_at_a_device_pixel_ratio(monkeypatch):
 @pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
 def test_figure_widget_answers_every_mouse_message_after_its_frame(monkeypatch):
     """The browser sends the next move only after the "ack" of the previous one, so
-    every message is answered, after the frame it caused, even a malformed one."""
+    every message is answered exactly once, even a malformed one: by the last frame it
+    drew, flagged "ack" (the frame equal to the figure then), or by a bare "ack"."""
     ui = catmull_rom_ui()
     browser_says(ui, {"type": "ready", "ratio": 1})
     sent = sent_messages(ui, monkeypatch)
     x, y = pixel(ui, ui.points[1])
     for name, dx in (("press", 0), ("move", 10), ("move", 20), ("release", 25)):
         browser_says(ui, {"type": "mouse", "name": name, "x": x + dx, "y": HEIGHT_PX - y, "button": 1})
-        kinds = [c["type"] for c, _ in sent]
-        assert kinds[-1] == "ack" and kinds.count("ack") == 1
-        assert kinds[:-1] == ([] if name == "press" else ["frame"])
+        if name == "press":  # a press draws nothing
+            assert [c for c, _ in sent] == [{"type": "ack"}]
+        else:
+            (content, buffers), = sent
+            assert content["type"] == "frame" and content["ack"] is True
+            np.testing.assert_array_equal(decode_frame(content, buffers), np.asarray(ui.canvas.buffer_rgba()))
         sent.clear()
+    ui.controls["tau"].value = 0.3  # outside a mouse message: a frame with no ack
+    (content, _), = sent
+    assert content["type"] == "frame" and "ack" not in content
+    sent.clear()
     np.testing.assert_allclose(ui.points[1], ui.ax.transData.inverted().transform((x + 25, y)))
     check_state(ui)
     for bad in ({"type": "mouse"}, {"type": "mouse", "name": "move", "x": "a", "y": 1},

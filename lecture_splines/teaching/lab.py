@@ -19,7 +19,14 @@ The students' lab (``make lab``, ``make lab-pl``) also has no instructor tools:
 that disables nbgrader's JupyterLab extension (the *Nbgrader* menu, Create Assignment,
 Formgrader, the Validate button: English words in the Polish lab, and tools a student
 has no use for) and nbgrader's server extensions. ``make lab-lecturer`` starts without
-it, with every nbgrader tool.
+it, with every nbgrader tool (``--lecturer CONFIG_DIR``).
+
+Both labs also go without JupyterLab's busy favicon (:data:`LECTURE_ROOM_DISABLED`): it
+swaps the page's ``<link rel=icon>`` at every busy/idle change of the kernel, two per
+frame of a demo, and each swap costs the page a resource fetch, an icon decode and a
+style recalculation of the whole document (about 10 % of the page's time while a point
+is dragged; the demos' frame rate in ``make bench`` rose from about 17 to 22 images/s at
+150 % zoom without it). The kernel's state still shows on the status bar.
 """
 from __future__ import annotations
 
@@ -27,8 +34,8 @@ import json
 import sys
 from pathlib import Path
 
-__all__ = ["NBGRADER_LAB_EXTENSION", "NBGRADER_SERVER_EXTENSIONS", "SLIDESHOW_SETTINGS",
-           "start_clean", "student_config"]
+__all__ = ["LECTURE_ROOM_DISABLED", "NBGRADER_LAB_EXTENSION", "NBGRADER_SERVER_EXTENSIONS",
+           "SLIDESHOW_SETTINGS", "lecturer_config", "start_clean", "student_config"]
 
 #: the slideshow plugin's user-settings file, relative to JUPYTERLAB_SETTINGS_DIR
 SLIDESHOW_SETTINGS = Path("jupyterlab-slideshow") / "plugin.jupyterlab-settings"
@@ -37,6 +44,9 @@ SLIDESHOW_SETTINGS = Path("jupyterlab-slideshow") / "plugin.jupyterlab-settings"
 #: nbgrader's JupyterLab extension (all its plugins: menu, create assignment, formgrader,
 #: validate, assignment and course lists)
 NBGRADER_LAB_EXTENSION = "@jupyter/nbgrader"
+#: JupyterLab plugins off in the lecture room's labs, the students' and the lecturer's
+#: (the busy favicon: see the module's docstring)
+LECTURE_ROOM_DISABLED = ("@jupyterlab/application-extension:faviconbusy",)
 #: nbgrader's server extensions (jupyter_server_config.d/nbgrader.json enables them)
 NBGRADER_SERVER_EXTENSIONS = (
     "nbgrader.server_extensions.formgrader",
@@ -54,14 +64,25 @@ def student_config(config_dir: Path) -> list[Path]:
     own (under ``.venv/``): it is rewritten at every start.
     """
     config_dir = Path(config_dir)
-    page = config_dir / "labconfig" / "page_config.json"
+    page = _page_config(config_dir, (NBGRADER_LAB_EXTENSION, *LECTURE_ROOM_DISABLED))
     server = config_dir / "jupyter_server_config.json"
-    page.parent.mkdir(parents=True, exist_ok=True)
-    page.write_text(json.dumps({"disabledExtensions": {NBGRADER_LAB_EXTENSION: True}}, indent=2) + "\n",
-                    encoding="utf-8")
     server.write_text(json.dumps({"ServerApp": {"jpserver_extensions": {
         name: False for name in NBGRADER_SERVER_EXTENSIONS}}}, indent=2) + "\n", encoding="utf-8")
     return [page, server]
+
+
+def lecturer_config(config_dir: Path) -> list[Path]:
+    """Write the lecturer's Jupyter config folder (every nbgrader tool; the lecture
+    room's plugins off, :data:`LECTURE_ROOM_DISABLED`); return its files."""
+    return [_page_config(Path(config_dir), LECTURE_ROOM_DISABLED)]
+
+
+def _page_config(config_dir: Path, disabled) -> Path:
+    page = config_dir / "labconfig" / "page_config.json"
+    page.parent.mkdir(parents=True, exist_ok=True)
+    page.write_text(json.dumps({"disabledExtensions": {name: True for name in disabled}}, indent=2) + "\n",
+                    encoding="utf-8")
+    return page
 
 
 def start_clean(settings_dir: Path, workspaces_dir: Path) -> list[Path]:
@@ -88,25 +109,32 @@ def start_clean(settings_dir: Path, workspaces_dir: Path) -> list[Path]:
 
 def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
-    student = None
-    if "--student" in args:
-        i = args.index("--student")
-        if i + 1 >= len(args):
-            print("--student needs a CONFIG_DIR", file=sys.stderr)
-            return 2
-        student = args[i + 1]
-        del args[i:i + 2]
-    if not args and student is not None:  # a JupyterHub image: the students' config only
-        student_config(Path(student))
+    configs = {}
+    for flag in ("--student", "--lecturer"):
+        if flag in args:
+            i = args.index(flag)
+            if i + 1 >= len(args):
+                print(f"{flag} needs a CONFIG_DIR", file=sys.stderr)
+                return 2
+            configs[flag] = Path(args[i + 1])
+            del args[i:i + 2]
+    write = {"--student": student_config, "--lecturer": lecturer_config}
+    if len(configs) > 1:
+        print("--student and --lecturer are two labs: give one", file=sys.stderr)
+        return 2
+    if not args and configs:  # a JupyterHub image: the students' config only
+        for flag, folder in configs.items():
+            write[flag](folder)
         return 0
     if len(args) != 2:
         print("usage: python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACES_DIR "
-              "[--student CONFIG_DIR]\n   or: python -m lecture_splines.teaching.lab --student CONFIG_DIR",
+              "[--student CONFIG_DIR | --lecturer CONFIG_DIR]\n"
+              "   or: python -m lecture_splines.teaching.lab --student CONFIG_DIR",
               file=sys.stderr)
         return 2
     start_clean(Path(args[0]), Path(args[1]))
-    if student is not None:
-        student_config(Path(student))
+    for flag, folder in configs.items():
+        write[flag](folder)
     return 0
 
 

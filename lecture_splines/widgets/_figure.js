@@ -6,11 +6,16 @@
 // tens): a frame is decoded, put on an offscreen canvas and drawn onto the image
 // canvas. A transparent canvas on
 // top takes the mouse. Moves while a button is down are sent one at a time: the next
-// waits for the kernel's "ack" of the previous one (only the latest position is kept
+// waits for the kernel's "ack" of the previous one, a bare message or a flag on the
+// frame it drew (only the latest position is kept
 // meanwhile), so a slow frame never queues a backlog behind it; a press, a release
 // and a double click are sent at once.
 
 const ACK_TIMEOUT_MS = 500; // a lost ack (kernel restarted) must not freeze a drag
+// Mouse messages sent and not yet acknowledged, at most, before a move waits: with two,
+// the kernel handles the next move while the previous frame travels to the page and
+// is drawn.
+const IN_FLIGHT = 2;
 
 function render({ model, el }) {
   const [cssWidth, cssHeight] = model.get("_size");
@@ -74,22 +79,28 @@ function render({ model, el }) {
         return;
       }
       show(new Uint8ClampedArray(out.buffer), width, height);
+      if (msg.ack) acknowledged();
     } else if (msg.type === "ack") {
-      inFlight = 0;
-      if (pending) {
-        const next = pending;
-        pending = null;
-        send(next);
-      }
+      acknowledged();
+    }
+  };
+  // The kernel has handled the last mouse message (a bare "ack", or its frame flagged
+  // "ack"): send the move kept meanwhile, if any.
+  const acknowledged = () => {
+    inFlight.shift();
+    if (pending) {
+      const next = pending;
+      pending = null;
+      send(next);
     }
   };
   model.on("msg:custom", onMessage);
 
-  let inFlight = 0; // performance.now() of the move waiting for its ack, or 0
+  let inFlight = []; // performance.now() of each message sent and not acknowledged yet
   let pending = null; // the latest move not sent yet
   let down = false;
   const send = (event) => {
-    if (event.name === "move") inFlight = performance.now();
+    inFlight.push(performance.now());
     model.send({ type: "mouse", ...event });
   };
   const position = (ev) => {
@@ -111,7 +122,9 @@ function render({ model, el }) {
   const onMove = (ev) => {
     if (!down) return;
     const event = { name: "move", ...position(ev), button: 1, dblclick: false };
-    if (inFlight && performance.now() - inFlight < ACK_TIMEOUT_MS) {
+    const now = performance.now();
+    inFlight = inFlight.filter((t) => now - t < ACK_TIMEOUT_MS); // lost acks expire
+    if (inFlight.length >= IN_FLIGHT) {
       pending = event;
     } else {
       send(event);

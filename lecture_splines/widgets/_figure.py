@@ -11,9 +11,10 @@ key or a mouse release to the new image (``make bench``, browser rows).
 The browser sends mouse events in CSS pixels from the top-left; they become
 matplotlib's ``button_press_event`` / ``motion_notify_event`` /
 ``button_release_event`` in display pixels, so the editors connect to them with
-``mpl_connect`` as to any canvas. Each mouse message is answered by an ``ack`` after
-its frames: the browser sends the next move only then (flow control; no backlog of
-moves behind a slow frame).
+``mpl_connect`` as to any canvas. Each mouse message is answered once: by its last
+frame, flagged ``ack`` (frames drawn before it in the same message are superseded and
+not sent), or by a bare ``ack`` when it drew nothing. The browser sends the next move
+only then (flow control; no backlog of moves behind a slow frame).
 
 Displayed without a front end (nbclient, nbconvert) the widget's bundle carries the
 figure as ``image/png``, the static figure of the stored notebook, the handouts and
@@ -68,10 +69,17 @@ def _view_class():
             if kind == "ready":
                 self._canvas._front_end_ready(content.get("ratio"))
             elif kind == "mouse":
+                canvas = self._canvas
+                canvas._held = []  # the frames this message draws: only the last is sent
                 try:
-                    self._canvas._mouse(content)
+                    canvas._mouse(content)
                 finally:
-                    self.send({"type": "ack"})
+                    held, canvas._held = canvas._held, None
+                    if held:  # the ack rides on the frame: one message less per move
+                        message, buffers = held[-1]
+                        self.send({**message, "ack": True}, buffers)
+                    else:
+                        self.send({"type": "ack"})
 
         def _repr_mimebundle_(self, **kwargs):
             bundle = super()._repr_mimebundle_(**kwargs)
@@ -129,6 +137,7 @@ class FrameCanvas(FigureCanvasAgg):
         self.view._size = [round(figure.bbox.width), round(figure.bbox.height)]
         self.on_ratio = None
         self._live = False
+        self._held = None
 
     # -- frames
     def draw(self):
@@ -143,7 +152,11 @@ class FrameCanvas(FigureCanvasAgg):
             return
         pixels = np.asarray(self.buffer_rgba())
         height, width = pixels.shape[:2]
-        self.view.send({"type": "frame", "width": width, "height": height}, list(run_lengths(pixels)))
+        frame = ({"type": "frame", "width": width, "height": height}, list(run_lengths(pixels)))
+        if self._held is not None:  # a mouse message is being handled (FigureView)
+            self._held.append(frame)
+        else:
+            self.view.send(*frame)
 
     # -- messages from the browser
     def _front_end_ready(self, ratio):

@@ -390,8 +390,9 @@ class Notebook:
         page.locator(f"{PANEL} .jp-Notebook").first.wait_for(state="visible", timeout=90_000)
         self.server.wait_kernel_idle(self.name)
         # The frontend's own view of the kernel (it shows idle before the kernel exists,
-        # hence the /api/sessions wait above).
-        page.locator(f'{PANEL} .jp-Notebook-ExecutionIndicator[data-status="idle"]').first.wait_for(
+        # hence the /api/sessions wait above): the execution indicator, which
+        # jupyterlab/overrides.json puts on the status bar (of the current notebook).
+        page.locator('.jp-Notebook-ExecutionIndicator[data-status="idle"]').first.wait_for(
             state="attached", timeout=30_000
         )
         return self
@@ -631,7 +632,7 @@ _RUN_FINISHED_JS = JS_HELPERS + r"""() => {
   if (!cells.length) return false;
   const failed = document.querySelector(
     PANEL + ' .jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]');
-  const indicator = document.querySelector(PANEL + ' .jp-Notebook-ExecutionIndicator');
+  const indicator = document.querySelector('.jp-Notebook-ExecutionIndicator');
   const idle = !indicator || indicator.getAttribute('data-status') === 'idle';
   if (failed && /Traceback|Error/.test(failed.textContent) && idle) return true;
   return idle && cells.every(c => {
