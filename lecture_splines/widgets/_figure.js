@@ -5,11 +5,11 @@
 // under a millisecond to encode in the kernel or to decode here, where a PNG costs
 // tens): a frame is decoded, put on an offscreen canvas and drawn onto the image
 // canvas. A transparent canvas on
-// top takes the mouse. Moves while a button is down are sent one at a time: the next
-// waits for the kernel's "ack" of the previous one, a bare message or a flag on the
-// frame it drew (only the latest position is kept
-// meanwhile), so a slow frame never queues a backlog behind it; a press, a release
-// and a double click are sent at once.
+// top takes the mouse. The kernel answers each mouse message with an "ack" (a bare
+// message, or a flag on the last frame it drew); a move while IN_FLIGHT messages wait
+// for theirs is held (only the latest position is kept) and sent at the next ack, so a
+// slow frame never queues a backlog behind it. A press, a release and a double click
+// are sent at once.
 
 const ACK_TIMEOUT_MS = 500; // a lost ack (kernel restarted) must not freeze a drag
 // Mouse messages sent and not yet acknowledged, at most, before a move waits: with two,

@@ -13,8 +13,10 @@ matplotlib's ``button_press_event`` / ``motion_notify_event`` /
 ``button_release_event`` in display pixels, so the editors connect to them with
 ``mpl_connect`` as to any canvas. Each mouse message is answered once: by its last
 frame, flagged ``ack`` (frames drawn before it in the same message are superseded and
-not sent), or by a bare ``ack`` when it drew nothing. The browser sends the next move
-only then (flow control; no backlog of moves behind a slow frame).
+not sent), or by a bare ``ack`` when it drew nothing. The browser keeps at most two
+messages unanswered and holds a move (the latest position only) until an answer comes
+(flow control: the kernel handles the next move while a frame travels, and no backlog
+of moves builds up behind a slow frame).
 
 Displayed without a front end (nbclient, nbconvert) the widget's bundle carries the
 figure as ``image/png``, the static figure of the stored notebook, the handouts and
