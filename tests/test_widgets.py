@@ -801,6 +801,47 @@ def test_view_change_redraws_only_the_upper_axes_with_the_full_draws_pixels(inte
 
 
 @pytest.mark.parametrize("interactive", MODES)
+def test_views_seen_before_come_back_without_drawing_the_axes(interactive, monkeypatch):
+    """Degrees 3 and 4 back and forth (a student comparing them): once each view has
+    been drawn, its background comes back from the cache - the upper axes is not drawn
+    again - and the canvas is the full draw's, pixel for pixel. A view whose axes
+    shows something else (here a new label) is drawn again, not taken from the cache."""
+    ui = bspline_interpolation_ui(interactive=interactive)
+    slider = ui.controls["degree"]
+    drawn = []
+    ax_draw = ui.ax.draw
+    monkeypatch.setattr(ui.ax, "draw", lambda renderer: (drawn.append(1), ax_draw(renderer))[1])
+    for degree in (4, 3):
+        slider.value, slider.value = 7 - degree, degree  # both views drawn once, then back
+        drawn.clear()
+        slider.value = 7 - degree
+        slider.value = degree
+        assert not drawn, degree  # from the cache
+        image = np.asarray(ui.canvas.buffer_rgba()).copy()
+        ui.update(full=True)
+        np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), image)
+        # a full draw drops the cache: only its own image is left, as a view of each axes
+        assert len(ui._views) == len(ui.fig.axes) and all(v is ui._background for v in ui._views.values())
+    slider.value, slider.value = 4, 3
+    ui.ax.set_xlabel("x (new)")
+    drawn.clear()
+    slider.value = 4
+    assert drawn  # another label: drawn again
+    image = np.asarray(ui.canvas.buffer_rgba()).copy()
+    ui.update(full=True)
+    np.testing.assert_array_equal(np.asarray(ui.canvas.buffer_rgba()), image)
+
+
+def test_the_view_cache_keeps_the_last_views_only():
+    from lecture_splines.widgets._core import VIEW_CACHE
+
+    ui = bspline_interpolation_ui(interactive=False)
+    for step in range(VIEW_CACHE + 4):  # ever new views (the points pulled further)
+        ui.set_points(ui.points * (1 + 0.5 * (step % 2)) + (step, 0))
+        assert len(ui._views) <= VIEW_CACHE
+
+
+@pytest.mark.parametrize("interactive", MODES)
 @pytest.mark.parametrize("factory", [natural_spline_ui, end_conditions_ui])
 def test_lower_panel_rescale_redraws_only_that_axes_with_the_full_draws_pixels(factory, interactive, monkeypatch):
     """Dragging a node out grows the lower panel's limits, the release after dragging it

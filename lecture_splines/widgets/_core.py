@@ -89,6 +89,10 @@ def _html_text(text: str) -> str:
     return html.escape(text, quote=False)
 
 
+#: backgrounds of views seen before that _redraw_axes keeps (each a copy of the canvas:
+#: 1.7 MB at 800x520 px, 3.7 MB at 150 % zoom)
+VIEW_CACHE = 8
+
 class PointEditor:
     """Base class: a figure with draggable data points, controls and a caption.
 
@@ -130,6 +134,7 @@ class PointEditor:
         self._curves = {}  # name -> (artist, shown() -> bool); hidden when invalid
         self._background = None
         self._without = {}  # axes ids -> (key, pixels): the figure without those axes (see _redraw_axes)
+        self._views = {}  # view key -> background pixels, the last VIEW_CACHE views (see _redraw_axes)
         self._drawing_without = False
         self._drag_index = None
         self._suspend = 0  # >0 while the toolkit itself sets control values
@@ -547,6 +552,8 @@ class PointEditor:
             return
         self._without = {}  # a full draw: whatever else changed, those images are stale
         self._background = self.canvas.copy_from_bbox(self.fig.bbox)
+        # ... and this one is the view that _redraw_axes would make of any axes
+        self._views = {(self._static_key([a]), self._view_key([a])): self._background for a in self.fig.axes}
         for artist in self._dynamic:
             self.fig.draw_artist(artist)
 
@@ -565,8 +572,20 @@ class PointEditor:
         instead of the whole figure (the other panels and the legend are most of a full
         draw's text rendering). The result is the full draw's, pixel for pixel (tested):
         the axes overlap nothing else, so the order in which the parts are drawn does
-        not matter."""
+        not matter.
+
+        The last ``VIEW_CACHE`` backgrounds made this way are kept by what they show
+        (:meth:`_view_key`): going back to a view seen before (a slider moved back, a
+        point dragged out and back) restores its background instead of drawing the axes
+        again - their tick labels are most of that draw (03's degree: ~45 ms -> ~5 ms).
+        """
         key = self._static_key(changed)
+        view = (key, self._view_key(changed))
+        seen = self._views.pop(view, None)
+        if seen is not None and self._background is not None:
+            self._views[view] = self._background = seen  # (now the most recent)
+            self._redraw(False)
+            return
         ids = tuple(sorted(id(a) for a in changed))
         cached = self._without.get(ids)
         if self._background is None or cached is None or cached[0] != key:
@@ -589,7 +608,30 @@ class PointEditor:
             if a.get_visible():
                 self.fig.draw_artist(a)  # (its animated artists are left out, as in a full draw)
         self._background = self.canvas.copy_from_bbox(self.fig.bbox)
+        self._views[view] = self._background
+        while len(self._views) > VIEW_CACHE:
+            del self._views[next(iter(self._views))]  # the least recently used
         self._redraw(False)
+
+    @staticmethod
+    def _view_key(changed):
+        """What the static image of the axes ``changed`` shows, besides the rest of the
+        figure (:meth:`_static_key`): limits, visibility, scales, the labels and the
+        texts, and each static artist's visibility and data. Two equal keys are the same
+        pixels (tested against full draws)."""
+        def static(artist):
+            data = (getattr(artist, "get_xydata", None) or getattr(artist, "get_offsets", None)
+                    or getattr(artist, "get_verts", None))
+            text = getattr(artist, "get_text", None)
+            return (id(artist), artist.get_visible(),
+                    None if data is None else np.asarray(data(), dtype=float).tobytes(),
+                    None if text is None else text())
+
+        return tuple(
+            (a.get_xlim(), a.get_ylim(), a.get_visible(), a.get_xscale(), a.get_yscale(),
+             a.get_title(), a.get_xlabel(), a.get_ylabel(),
+             tuple(static(c) for c in (*a.lines, *a.texts, *a.patches, *a.collections) if not c.get_animated()))
+            for a in changed)
 
     def _redraw(self, full=False):
         if full or self._background is None:
