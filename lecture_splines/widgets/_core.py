@@ -93,6 +93,7 @@ def _html_text(text: str) -> str:
 #: 1.7 MB at 800x520 px, 3.7 MB at 150 % zoom)
 VIEW_CACHE = 8
 
+
 class PointEditor:
     """Base class: a figure with draggable data points, controls and a caption.
 
@@ -577,7 +578,8 @@ class PointEditor:
         The last ``VIEW_CACHE`` backgrounds made this way are kept by what they show
         (:meth:`_view_key`): going back to a view seen before (a slider moved back, a
         point dragged out and back) restores its background instead of drawing the axes
-        again - their tick labels are most of that draw (03's degree: ~45 ms -> ~5 ms).
+        again - their tick labels are most of that draw (03's degree: an update of
+        ~45 ms becomes ~9 ms).
         """
         key = self._static_key(changed)
         view = (key, self._view_key(changed))
