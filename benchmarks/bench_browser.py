@@ -19,7 +19,6 @@ The notebook view is measured, not the deck (the same canvas in a bigger page).
 """
 from __future__ import annotations
 
-import math
 import statistics
 import sys
 import tempfile

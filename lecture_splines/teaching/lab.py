@@ -109,34 +109,29 @@ def start_clean(settings_dir: Path, workspaces_dir: Path) -> list[Path]:
 
 def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
-    configs = {}
-    for flag in ("--student", "--lecturer"):
+    configs = []  # (how to write it, CONFIG_DIR)
+    for flag, write in (("--student", student_config), ("--lecturer", lecturer_config)):
         if flag in args:
             i = args.index(flag)
             if i + 1 >= len(args):
                 print(f"{flag} needs a CONFIG_DIR", file=sys.stderr)
                 return 2
-            configs[flag] = Path(args[i + 1])
+            configs.append((write, Path(args[i + 1])))
             del args[i:i + 2]
-    write = {"--student": student_config, "--lecturer": lecturer_config}
     if len(configs) > 1:
         print("--student and --lecturer are two labs: give one", file=sys.stderr)
         return 2
-    if not args and configs:  # a JupyterHub image: the students' config only
-        for flag, folder in configs.items():
-            write[flag](folder)
-        return 0
-    if len(args) != 2:
+    if args and len(args) != 2 or not args and not configs:
         print("usage: python -m lecture_splines.teaching.lab SETTINGS_DIR WORKSPACES_DIR "
               "[--student CONFIG_DIR | --lecturer CONFIG_DIR]\n"
               "   or: python -m lecture_splines.teaching.lab --student CONFIG_DIR",
               file=sys.stderr)
         return 2
-    start_clean(Path(args[0]), Path(args[1]))
-    for flag, folder in configs.items():
-        write[flag](folder)
+    if args:  # (without them: a JupyterHub image, the config only)
+        start_clean(Path(args[0]), Path(args[1]))
+    for write, folder in configs:
+        write(folder)
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -11,9 +11,9 @@ key or a mouse release to the new image (``make bench``, browser rows).
 The browser sends mouse events in CSS pixels from the top-left; they become
 matplotlib's ``button_press_event`` / ``motion_notify_event`` /
 ``button_release_event`` in display pixels, so the editors connect to them with
-``mpl_connect`` as to any canvas. Each mouse message is answered once: by its last
-frame, flagged ``ack`` (frames drawn before it in the same message are superseded and
-not sent), or by a bare ``ack`` when it drew nothing. The browser keeps at most two
+``mpl_connect`` as to any canvas. Each mouse message is answered once: by one frame,
+the canvas as the message left it, flagged ``ack`` (frames drawn on the way are not
+encoded nor sent), or by a bare ``ack`` when it drew nothing. The browser keeps at most two
 messages unanswered and holds a move (the latest position only) until an answer comes
 (flow control: the kernel handles the next move while a frame travels, and no backlog
 of moves builds up behind a slow frame).
@@ -72,14 +72,13 @@ def _view_class():
                 self._canvas._front_end_ready(content.get("ratio"))
             elif kind == "mouse":
                 canvas = self._canvas
-                canvas._held = []  # the frames this message draws: only the last is sent
+                canvas._held = False  # frames this message draws are held: only the last is sent
                 try:
                     canvas._mouse(content)
                 finally:
-                    held, canvas._held = canvas._held, None
-                    if held:  # the ack rides on the frame: one message less per move
-                        message, buffers = held[-1]
-                        self.send({**message, "ack": True}, buffers)
+                    drew, canvas._held = canvas._held, None
+                    if drew:  # the ack rides on the frame: one message less per move
+                        canvas._send_frame(ack=True)
                     else:
                         self.send({"type": "ack"})
 
@@ -139,7 +138,7 @@ class FrameCanvas(FigureCanvasAgg):
         self.view._size = [round(figure.bbox.width), round(figure.bbox.height)]
         self.on_ratio = None
         self._live = False
-        self._held = None
+        self._held = None  # while a mouse message is handled: False, True once it drew
 
     # -- frames
     def draw(self):
@@ -149,16 +148,16 @@ class FrameCanvas(FigureCanvasAgg):
     def blit(self, bbox=None):
         self._send_frame()
 
-    def _send_frame(self):
+    def _send_frame(self, ack=False):
         if not self._live:
+            return
+        if self._held is not None:  # a mouse message is being handled: sent at its end
+            self._held = True
             return
         pixels = np.asarray(self.buffer_rgba())
         height, width = pixels.shape[:2]
-        frame = ({"type": "frame", "width": width, "height": height}, list(run_lengths(pixels)))
-        if self._held is not None:  # a mouse message is being handled (FigureView)
-            self._held.append(frame)
-        else:
-            self.view.send(*frame)
+        message = {"type": "frame", "width": width, "height": height, **({"ack": True} if ack else {})}
+        self.view.send(message, list(run_lengths(pixels)))
 
     # -- messages from the browser
     def _front_end_ready(self, ratio):
