@@ -242,6 +242,75 @@ done:
  * either sweep, and the middle one, is a ratio of principal minors, hence positive:
  * the elimination needs no pivoting and is backward stable like dptsv (tested equal).
  */
+/* The loops of spd_tridiagonal_solve for one right-hand side (k = 1), the same
+ * operations in the same order (so the same numbers, bit for bit), with each sweep's
+ * last pivot and value in registers: the general loops store them and load them back
+ * on the next row (the arrays might alias, as far as the compiler knows), which puts
+ * a store-to-load round trip on each sweep's chain of dependent divisions. Returns 0
+ * or i + 1 for the first pivot i that was not positive and finite. */
+static Py_ssize_t
+tridiagonal_one(const Py_ssize_t m, const Py_ssize_t t, const double *restrict d,
+                const double *restrict e, const double *restrict b, double *restrict x,
+                double *restrict inv)
+{
+    double it = 1.0 / d[0], ib = 1.0 / d[m - 1];
+    double xt = b[0], xb = b[m - 1];
+    inv[0] = it;
+    inv[m - 1] = ib;
+    x[0] = xt;
+    x[m - 1] = xb;
+    Py_ssize_t j = 1;
+    for (; j <= t - 1; j++) { /* both sweeps (t - 1 <= m - 2 - t) */
+        const Py_ssize_t r = m - 1 - j;
+        const double lb = e[r] * ib, lt = e[j - 1] * it;
+        ib = 1.0 / (d[r] - lb * e[r]);
+        it = 1.0 / (d[j] - lt * e[j - 1]);
+        xb = b[r] - lb * xb;
+        xt = b[j] - lt * xt;
+        inv[r] = ib;
+        inv[j] = it;
+        x[r] = xb;
+        x[j] = xt;
+    }
+    for (; j <= m - 2 - t; j++) { /* the bottom sweep's last row, if it has one more */
+        const Py_ssize_t r = m - 1 - j;
+        const double lb = e[r] * ib;
+        ib = 1.0 / (d[r] - lb * e[r]);
+        xb = b[r] - lb * xb;
+        inv[r] = ib;
+        x[r] = xb;
+    }
+    { /* the middle row t */
+        const double lb = e[t] * inv[t + 1];
+        const double lt = t > 0 ? e[t - 1] * inv[t - 1] : 0.0;
+        double p = d[t] - lb * e[t];
+        if (t > 0)
+            p -= lt * e[t - 1];
+        inv[t] = 1.0 / p;
+        double acc = b[t] - lb * x[t + 1];
+        if (t > 0)
+            acc -= lt * x[t - 1];
+        x[t] = acc * inv[t];
+    }
+    for (Py_ssize_t i = 0; i < m; i++)
+        if (!(inv[i] > 0.0) || !isfinite(inv[i])) /* (a pivot <= 0, inf, 0 or NaN) */
+            return i + 1;
+    double up = x[t], down = x[t];
+    for (j = 1; j <= t; j++) { /* outwards from t, side by side (t <= m - 1 - t) */
+        const Py_ssize_t r = t + j, i = t - j;
+        down = (x[r] - e[r - 1] * down) * inv[r];
+        up = (x[i] - e[i] * up) * inv[i];
+        x[r] = down;
+        x[i] = up;
+    }
+    for (; j <= m - 1 - t; j++) {
+        const Py_ssize_t r = t + j;
+        down = (x[r] - e[r - 1] * down) * inv[r];
+        x[r] = down;
+    }
+    return 0;
+}
+
 static PyObject *
 spd_tridiagonal_solve(PyObject *self, PyObject *args)
 {
@@ -271,6 +340,10 @@ spd_tridiagonal_solve(PyObject *self, PyObject *args)
         double *x = (double *)out.buf;
         Py_ssize_t failed = 0;
         Py_BEGIN_ALLOW_THREADS
+        if (k == 1) {
+            failed = tridiagonal_one(m, t, d, e, b, x, inv);
+            goto solved;
+        }
         /* inv[i] = 1 / pivot i; top sweep over rows 0..t-1, bottom over m-1..t+1 */
         double pt = d[0], pb = d[m - 1];
         inv[0] = 1.0 / pt;
@@ -327,6 +400,7 @@ spd_tridiagonal_solve(PyObject *self, PyObject *args)
                         x[i * k + c] = (x[i * k + c] - e[i] * x[(i + 1) * k + c]) * inv[i];
             }
         }
+    solved:
         Py_END_ALLOW_THREADS
         result = PyLong_FromSsize_t(failed);
     }

@@ -141,8 +141,9 @@ def ptsv(diag, offdiag, rhs, *, overwrite=False, out=None):
 
     By the compiled ``_sorted_eval.spd_tridiagonal_solve`` when it is built: the same
     elimination run from both ends towards the middle row, whose two halves the
-    processor overlaps (1e5 rows in about 0.55x the time of ``dptsv``); else, and for a
-    pivot that is not positive (which ``dptsv`` then reports), LAPACK ``dptsv``. Both
+    processor overlaps, with one right-hand side's sweeps in registers (1e5 rows in
+    about 0.25x the time of ``dptsv``); else, and for a pivot that is not positive
+    (which ``dptsv`` then reports), LAPACK ``dptsv``. Both
     are backward stable without pivoting for a positive definite matrix and agree to
     rounding (``tests/test_natural.py``).
 

@@ -244,6 +244,32 @@ def test_compiled_tridiagonal_solve_equals_dptsv(m, k):
     assert np.array_equal(ptsv(diag[:1], off[:0], rhs[:1], out=into[:1]), rhs[:1] / diag[0])
 
 
+@pytest.mark.parametrize("m", [2, 3, 4, 5, 6, 7, 50, 51, 20001])
+def test_compiled_one_column_solve_is_the_several_column_one_bit_for_bit(m):
+    """The compiled solve keeps one right-hand side's sweeps in registers (its own
+    loops); it gives the same numbers as the general loops, which a second, equal
+    column takes, and names the same pivot for a matrix that is not positive definite."""
+    from lecture_splines import natural
+
+    native = natural._native
+    if native is None:
+        sorted_path("compiled")
+    rng = np.random.default_rng(m)
+    h = rng.uniform(1e-3, 1.0, m + 1)
+    diag, off = 2 * (h[:-1] + h[1:]), h[1:-1].copy()
+    b = rng.normal(size=m)
+    one, two = np.empty(m), np.empty((m, 2))
+    assert native.spd_tridiagonal_solve(diag, off, b, one) == 0
+    assert native.spd_tridiagonal_solve(diag, off, np.stack([b, b], axis=1), two) == 0
+    assert np.array_equal(one, two[:, 0]) and np.array_equal(one, two[:, 1])
+    for bad in sorted({0, m // 3, m // 2, m - 1}):  # a pivot <= 0 in either sweep or the middle
+        d = diag.copy()
+        d[bad] = -1.0
+        found = native.spd_tridiagonal_solve(d, off, b, one)
+        assert found > 0
+        assert found == native.spd_tridiagonal_solve(d, off, np.stack([b, b], axis=1), two)
+
+
 def test_compiled_tridiagonal_solve_refuses_and_falls_back():
     """A matrix that is not positive definite: the compiled sweep returns the pivot
     and ptsv reports it through dptsv; inconsistent sizes raise."""
