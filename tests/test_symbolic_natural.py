@@ -170,3 +170,26 @@ def test_slope_form_is_the_same_row_and_b():
     assert sp.simplify(sf["rhs"].subs(back) - row.rhs) == 0
     assert sp.simplify(sf[nat.b_i].subs(back) - f[nat.b_i]) == 0
     assert sf[nat.d_i] == f[nat.d_i]
+
+
+def test_solve_linear_gives_the_unique_solution_or_says_there_is_none():
+    from lecture_splines.symbolic._common import solve_linear
+
+    a, b = sp.symbols("a b")
+    assert solve_linear([sp.Eq(a + b, 3), sp.Eq(a - b, 1)], [a, b]) == {a: 2, b: 1}
+    assert solve_linear([a * b - 2], [a]) == {a: 2 / b}
+    with pytest.raises(ValueError, match="no unique solution"):
+        solve_linear([sp.Eq(a + b, 3)], [a, b])  # a line of solutions
+    with pytest.raises(ValueError, match="no unique solution"):
+        solve_linear([sp.Eq(a + b, 3), sp.Eq(a + b, 4)], [a, b])  # none
+
+
+def test_collected_latex_divides_by_the_prefactor_exactly_or_simplifies():
+    from lecture_splines.symbolic.display import collected_latex
+
+    p0, p1, t = sp.symbols("p_0 p_1 t")
+    # the prefactor divides: a polynomial inside the brackets
+    assert collected_latex(2 * t * p1 - 2 * t * p0, [p0, p1], prefactor=2 * t) == r"2 t \left(- p_{0} + p_{1}\right)"
+    # it does not divide: the quotient is a rational function, still collected by point
+    tex = collected_latex(p0 + p1 * t, [p0, p1], prefactor=t)
+    assert tex.startswith(r"t \left(") and r"\frac{1}{t}" in tex and "p_{0}" in tex and "p_{1}" in tex

@@ -46,6 +46,29 @@ def exact(value, name: str, index: int) -> sp.Expr:
     return out
 
 
+def solve_linear(equations, unknowns) -> dict:
+    """The unique solution of linear ``equations`` for ``unknowns``, as a dict.
+
+    ``sympy.linsolve`` (Gaussian elimination; a tenth of ``sympy.solve``'s time, which
+    first classifies the equations); the callers bring the result to their own form
+    (:func:`tidy`, ``cancel``). Raises ValueError when the solution is not unique.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> solve_linear([sp.Eq(a + b, 3), sp.Eq(a - b, 1)], [a, b])
+    {a: 2, b: 1}
+    """
+    unknowns = list(unknowns)
+    solutions = sp.linsolve(list(equations), unknowns)
+    if not isinstance(solutions, sp.FiniteSet) or len(solutions) != 1:
+        raise ValueError(f"equations: no unique solution for {unknowns}, got {solutions}")
+    (values,) = solutions
+    if any(v.free_symbols & set(unknowns) for v in values):
+        raise ValueError(f"equations: no unique solution for {unknowns}, got {solutions}")
+    return dict(zip(unknowns, values))
+
+
 def tidy(expr, terms):
     """Group ``expr`` by ``terms`` so it reads (and evaluates) as the slides write it,
     e.g. (y_{i+1} - y_i)/h_i rather than y_{i+1}/h_i - y_i/h_i.

@@ -53,8 +53,10 @@ def collected_latex(expr, terms, prefactor=None, coefficient=sp.factor, prefacto
     """
     tex = lambda e: sp.latex(e, **latex_settings)  # noqa: E731
     if prefactor is not None:
-        inner = collected_latex(sp.expand(sp.simplify(expr / prefactor)), terms, None, coefficient,
-                                **latex_settings)
+        quotient = sp.cancel(expr / prefactor)  # (a polynomial: simplify's cost is not needed)
+        if not sp.fraction(quotient)[1].is_number:
+            quotient = sp.simplify(quotient)
+        inner = collected_latex(sp.expand(quotient), terms, None, coefficient, **latex_settings)
         front = rf"\left({tex(prefactor)}\right)" if isinstance(prefactor, sp.Add) else tex(prefactor)
         front = front if prefactor_latex is None else prefactor_latex
         return rf"{front} \left({inner}\right)"

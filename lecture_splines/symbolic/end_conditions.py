@@ -29,7 +29,7 @@ from typing import NamedTuple
 import sympy as sp
 
 from . import natural as nat
-from ._common import check_pieces, exact, tidy
+from ._common import check_pieces, exact, solve_linear, tidy
 from .natural import symbol, x
 
 __all__ = [
@@ -60,23 +60,27 @@ class Row(NamedTuple):
         return sp.Eq(sum(v * k for k, v in self.coefficients.items()), self.rhs)
 
 
+@lru_cache(maxsize=None)
 def _piece(index) -> dict[sp.Symbol, sp.Expr]:
-    """a, b, d of piece ``index`` from :func:`.natural.coefficient_formulas` (index i)."""
+    """a, b, d of piece ``index`` from :func:`.natural.coefficient_formulas` (index i).
+
+    (Symbols renamed and substituted by ``xreplace``: a plain replacement of symbols,
+    which is what ``subs`` does here, at a fraction of its cost.)"""
     general = nat.coefficient_formulas()
     rename = {symbol(base, nat.i, k): symbol(base, index, k) for base in "hycab" "d" for k in (0, 1)}
-    return {rename[key]: value.subs(rename, simultaneous=True) for key, value in general.items()}
+    return {rename[key]: value.xreplace(rename) for key, value in general.items()}
 
 
 def _right_end(index, order):
     """S_index^(order) at its right node x_{index+1} = x_index + h_index."""
     S = nat.natural_spline_piece(index)
     xi = symbol("x", index)
-    return sp.expand(sp.diff(S, x, order).subs(x, xi + symbol("h", index)).subs(_piece(index)))
+    return sp.expand(sp.diff(S, x, order).xreplace({x: xi + symbol("h", index)}).xreplace(_piece(index)))
 
 
 def _left_end(index, order):
     S = nat.natural_spline_piece(index)
-    return sp.expand(sp.diff(S, x, order).subs(x, symbol("x", index)).subs(_piece(index)))
+    return sp.expand(sp.diff(S, x, order).xreplace({x: symbol("x", index)}).xreplace(_piece(index)))
 
 
 def end_conditions(bc: str, count=None) -> dict[str, sp.Eq]:
@@ -134,7 +138,7 @@ def _interior_row(index) -> Row:
     """:func:`.natural.tridiagonal_row` at node ``index``."""
     row = nat.tridiagonal_row()
     rename = {symbol(base, nat.i, k): symbol(base, index, k) for base in "hyc" for k in (-1, 0, 1)}
-    sub = lambda e: e.subs(rename, simultaneous=True)  # noqa: E731
+    sub = lambda e: e.xreplace(rename)  # noqa: E731
     cs = (symbol("c", index, -1), symbol("c", index), symbol("c", index, 1))
     return Row(dict(zip(cs, (sub(row.lower), sub(row.diag), sub(row.upper)))), sub(row.rhs))
 
@@ -169,8 +173,8 @@ def boundary_rows(bc: str) -> tuple[Row, Row]:
     else:
         raw_first, raw_last = not_a_knot_raw_rows()
         one, last_interior = _interior_row(1).equation(), _interior_row(n - 1).equation()
-        from_first = sp.solve(raw_first.equation(), c2, simplify=False)[0]  # linear in c2
-        from_last = sp.solve(raw_last.equation(), cn2, simplify=False)[0]
+        from_first = solve_linear([raw_first.equation()], [c2])[c2]
+        from_last = solve_linear([raw_last.equation()], [cn2])[cn2]
         first = _row((one.lhs - one.rhs).subs(c2, from_first), (c0, c1), (c1, 2 * h0 + symbol("h", 1)))
         last = _row((last_interior.lhs - last_interior.rhs).subs(cn2, from_last), (cn1, cn),
                     (cn1, 2 * hl + symbol("h", n, -2)))

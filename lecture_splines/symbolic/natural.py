@@ -38,7 +38,7 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ._common import check_pieces, exact, tidy
+from ._common import check_pieces, exact, solve_linear, tidy
 
 __all__ = [
     "coefficient_formulas",
@@ -66,6 +66,7 @@ def _label(index, shift: int = 0) -> str:
     return str(sp.sympify(index) + shift).replace(" ", "")
 
 
+@lru_cache(maxsize=None)  # (the derivations ask for the same few hundred symbols often)
 def symbol(base: str, index=i, shift: int = 0) -> sp.Symbol:
     """The symbol ``base`` with subscript ``index + shift`` (``x_3``, ``h_{i-1}``)."""
     lab = _label(index, shift)
@@ -240,7 +241,7 @@ def _piece_formulas(index) -> dict[sp.Symbol, sp.Expr]:
         sp.Eq(sp.diff(S, x, 2).subs(x, x1), sp.diff(nxt, x, 2).subs(x, x1)),
     ]
     step = {x1: x0 + symbol("h", index)}
-    sol = sp.solve([e.subs(step) for e in eqs], [a, b, d], dict=True, simplify=False)[0]  # linear; tidy() below
+    sol = solve_linear([e.subs(step) for e in eqs], [a, b, d])  # tidy() below
     h = symbol("h", index)
     return {k: tidy(v, [h, 1 / h]) for k, v in sol.items()}
 
