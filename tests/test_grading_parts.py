@@ -199,3 +199,36 @@ def test_what_a_notebook_sees_in_the_sandbox(tmp_path):
     assert seen["assignments"] is False and seen["teaching"] == []
     assert seen["net"] is False and seen["write_pkg"] is False
     assert seen["as"][1] == sandbox.Limits().memory_mb << 20
+
+
+def test_the_iri_parser_is_imported_only_when_an_iri_is_checked():
+    """Every grading process reads notebooks; nbformat's import pulls in jsonschema's
+    format checkers and with them rfc3987_syntax, which builds its parsers as it is
+    imported (1-2 s a process). The lecturer's package and the sandbox's runner put it
+    off; an IRI check, if one is made, still gives the real answers."""
+    import importlib.util
+    import subprocess
+    import sys
+
+    if importlib.util.find_spec("rfc3987_syntax") is None:
+        pytest.skip("rfc3987_syntax is not installed: nothing to put off")
+    code = (
+        "import sys, lecture_splines.teaching, nbformat, nbclient, jsonschema\n"
+        "from nbformat import validator\n"
+        "nbformat.validate(nbformat.v4.new_notebook())\n"
+        "print(getattr(sys.modules['rfc3987_syntax'], '__file__', None) is None)\n"
+        "checker = jsonschema.FormatChecker()\n"
+        "print(checker.conforms('https://example.com/zażółć', 'iri'), checker.conforms('not an iri', 'iri'))\n"
+        "print(getattr(sys.modules['rfc3987_syntax'], '__file__', None) is not None)\n"
+        "from rfc3987_syntax import make_syntax_validator\n"
+        "print(make_syntax_validator('iri')('https://example.com/'))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["True", "True", "False", "True", "True"]
+    runner = subprocess.run(
+        [sys.executable, "-c", "import sys; sys.path.insert(0, sys.argv[1]); import _runner;"
+         " _runner.defer_iri_syntax(); import nbformat;"
+         " print(getattr(sys.modules['rfc3987_syntax'], '__file__', None) is None)",
+         str(Path(_runner.__file__).parent)], capture_output=True, text=True, timeout=120)
+    assert runner.stdout.split() == ["True"], runner.stderr

@@ -15,3 +15,6 @@ sandbox hides this folder):
   ``make catalog``);
 - :mod:`.execute_notebooks`: re-executing notebooks from a fresh kernel.
 """
+from ._runner import defer_iri_syntax
+
+defer_iri_syntax()  # (1.5-2 s less for every lecturer's process that reads a notebook)

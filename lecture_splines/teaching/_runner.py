@@ -133,9 +133,47 @@ def _limits(memory_mb: int, cpu_s: int, nproc: int, fsize_mb: int) -> None:
         resource.setrlimit(resource.RLIMIT_NPROC, (nproc, nproc))
 
 
+def defer_iri_syntax() -> None:
+    """Put off the import of ``rfc3987_syntax`` until an IRI is validated.
+
+    ``import nbformat`` imports jsonschema's format checkers, which import
+    ``rfc3987_syntax`` when it is installed (jsonschema >= 4.25, through jupyter-events);
+    that module builds three Earley parsers as it is imported: 1.5-2 s of every process
+    that reads a notebook (each graded notebook's runner, the graders, the course
+    builder), ~5x the rest of the import. Nothing here validates an IRI (no schema of
+    nbformat, nbconvert or nbgrader uses that format). A stand-in module takes its place
+    and imports the real one on first use, so an IRI check, if any, behaves as before.
+    (Here, not in :mod:`lecture_splines.teaching`, because this file runs alone in the
+    sandbox; the package calls it from its ``__init__``.)
+    """
+    import importlib
+    import importlib.util
+    import types
+
+    name = "rfc3987_syntax"
+    if name in sys.modules or importlib.util.find_spec(name) is None:
+        return
+    stand_in = types.ModuleType(name, "rfc3987_syntax, imported on first use")
+
+    def real():
+        if sys.modules.get(name) is stand_in:
+            del sys.modules[name]
+        return importlib.import_module(name)
+
+    def attribute(attr):  # (not for dunders: the import system asks for __path__ etc.)
+        if attr.startswith("__"):
+            raise AttributeError(attr)
+        return getattr(real(), attr)
+
+    stand_in.is_valid_syntax = lambda term, value: real().is_valid_syntax(term, value)
+    stand_in.__getattr__ = attribute
+    sys.modules[name] = stand_in
+
+
 def main(job: str) -> int:
     settings = json.load(open(os.path.join(job, "settings.json")))
     _limits(settings["memory_mb"], settings["cpu_s"], settings["nproc"], settings["fsize_mb"])
+    defer_iri_syntax()
     import nbformat
     from nbclient import NotebookClient
 
