@@ -15,7 +15,10 @@ its pixel hash; the latency ends at the first frame equal to the settled image).
 browser paints that canvas on its next frame (<= 16 ms later), not included.
 After each action the settled canvas is compared with the kernel's figure (as in the
 tests); actions that end with a different canvas (lost frames) are counted (target: none).
-The notebook view is measured, not the deck (the same canvas in a bigger page).
+The notebook view is measured, not the deck (the same canvas in a bigger page), with the
+lecture room's settings (``lab.LECTURE_ROOM_SETTINGS``: JupyterLab's default windowing,
+which skips the layout and paint of cells off screen; the browser tests lay out every
+cell, which costs each frame of this page ~10 ms more in layout, paint and layerizing).
 """
 from __future__ import annotations
 
@@ -225,7 +228,7 @@ def run(notebooks=None):
         "time from keydown / mouseup to the canvas showing its final image"
     )
     with tempfile.TemporaryDirectory(prefix="bench-browser-") as tmp:
-        server = lab.LabServer.start(Path(tmp))
+        server = lab.LabServer.start(Path(tmp), settings=lab.LECTURE_ROOM_SETTINGS)
         try:
             with sync_playwright() as pw:
                 browser = lab.launch_browser(pw)

@@ -46,6 +46,19 @@ def test_busy_indicator_on_the_status_bar():
     assert status["showOnStatusBar"] is True and status["showProgress"] is True
 
 
+def test_cells_off_screen_are_skipped_by_layout_and_paint():
+    """The lecture room keeps JupyterLab's content-visibility windowing: with every cell
+    laid out and painted ("none", as the browser tests run), each frame of a demo costs
+    ~10 ms more and its slider misses 50 ms (benchmarks/bench_browser.py)."""
+    tracker = overrides()["@jupyterlab/notebook-extension:tracker"]
+    assert tracker["windowingMode"] == "contentVisibility"
+    sys.path.insert(0, str(ROOT / "tests" / "browser"))
+    import lab
+
+    room = lab.LECTURE_ROOM_SETTINGS["@jupyterlab/notebook-extension/tracker"]
+    assert "windowingMode" not in room  # the bench's page takes the lecture room's value
+
+
 @pytest.mark.parametrize("plugin", sorted(SCHEMA_FILES))
 def test_overrides_follow_the_installed_schemas(plugin):
     jsonschema = pytest.importorskip("jsonschema")

@@ -54,6 +54,7 @@ PANEL = ".jp-NotebookPanel:not(.lm-mod-hidden)"  # the notebook in front
 LAB_SETTINGS = {
     "@jupyterlab/notebook-extension/tracker": {
         "autoStartDefaultKernel": True,
+        # every cell laid out and painted, on screen or not: the tests read any cell
         "windowingMode": "none",
     },
     "@jupyterlab/apputils-extension/notification": {
@@ -64,6 +65,15 @@ LAB_SETTINGS = {
     "@jupyterlab/docmanager-extension/plugin": {"autosave": False},
     # jupyterlab-slideshow stores "presenting" here; a page must not open in a deck.
     "jupyterlab-slideshow/plugin": {"active": False},
+}
+
+#: The lecture room's settings (what `make lab` gives, jupyterlab/overrides.json aside):
+#: JupyterLab's default windowing, where cells off screen are skipped by the browser's
+#: layout and paint (``content-visibility``). The speed bench measures this page.
+LECTURE_ROOM_SETTINGS = {
+    plugin: ({k: v for k, v in values.items() if k != "windowingMode"}
+             if plugin == "@jupyterlab/notebook-extension/tracker" else values)
+    for plugin, values in LAB_SETTINGS.items()
 }
 
 SERVER_START_TIMEOUT = 90  # s; a cold start on 2 busy cores takes ~5-15 s
@@ -100,6 +110,7 @@ class LabServer:
     port: int = 0
     token: str = field(default_factory=lambda: secrets.token_hex(24))
     proc: subprocess.Popen | None = None
+    settings: dict = field(default_factory=lambda: LAB_SETTINGS)  # user settings, by plugin
 
     @property
     def notebook_dir(self) -> Path:
@@ -120,8 +131,10 @@ class LabServer:
     # -- start / stop
 
     @classmethod
-    def start(cls, workdir: Path, source: Path | None = None) -> "LabServer":
-        """Copy ``source`` (default notebooks/) to ``workdir/notebooks`` and serve it."""
+    def start(cls, workdir: Path, source: Path | None = None, settings: dict | None = None) -> "LabServer":
+        """Copy ``source`` (default notebooks/) to ``workdir/notebooks`` and serve it.
+
+        ``settings``: the user settings by plugin (default :data:`LAB_SETTINGS`)."""
         workdir = Path(workdir)
         source = NOTEBOOKS if source is None else source
         workdir.mkdir(parents=True, exist_ok=True)
@@ -130,7 +143,7 @@ class LabServer:
         )
         last_error = None
         for _ in range(3):  # the free port may be taken between probe and bind
-            server = cls(workdir, port=free_port())
+            server = cls(workdir, port=free_port(), settings=LAB_SETTINGS if settings is None else settings)
             try:
                 server._launch()
                 return server
@@ -157,7 +170,7 @@ class LabServer:
         from lecture_splines.teaching.lab import student_config
 
         student_config(dirs["JUPYTER_CONFIG_DIR"])
-        for plugin, values in LAB_SETTINGS.items():
+        for plugin, values in self.settings.items():
             f = dirs["JUPYTERLAB_SETTINGS_DIR"] / f"{plugin}.jupyterlab-settings"
             f.parent.mkdir(parents=True, exist_ok=True)
             f.write_text(json.dumps(values, indent=1))
