@@ -16,7 +16,7 @@ export UV_COMPILE_BYTECODE := 1
 
 NBVAL_FLAGS := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: help site lab lab-pl lab-lecturer test test-fast notebooks catalog handouts notes bench exercises assignments grade venv clean
+.PHONY: help site lab lab-pl lab-lecturer test test-fast notebooks derivations catalog handouts notes bench exercises assignments grade venv clean
 
 help: ## this list of targets
 	@echo "make TARGET  (the first run of lab/test creates .venv; see README.md)"
@@ -120,7 +120,10 @@ test-fast: $(STAMP) ## the tests without a browser and without nbval (a few minu
 # translations (translations/pl), the exercises and solutions from assignments/source
 # (nbgrader), then re-execute every notebook from a fresh kernel and store its outputs
 # (widget state not stored, so diffs stay small).
-notebooks: $(TEACH_STAMP) ## rebuild the Polish notebooks and the exercises, re-execute every notebook
+derivations: $(STAMP) ## derive every SymPy formula afresh into lecture_splines/symbolic/derived.pickle (after editing a derivation)
+	$(BIN)/python -c 'import sys; from lecture_splines.symbolic import _store; sys.exit(_store.main())'
+
+notebooks: $(TEACH_STAMP) derivations ## rebuild the Polish notebooks and the exercises, re-execute every notebook
 	$(BIN)/python -m lecture_splines.teaching.notebook_i18n build
 	$(BIN)/python -m lecture_splines.teaching.course
 	$(BIN)/python -m lecture_splines.teaching.execute_notebooks notebooks/0*.ipynb notebooks/pl/0*.ipynb

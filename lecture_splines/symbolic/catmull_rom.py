@@ -16,9 +16,9 @@ hold coordinate by coordinate in any dimension.
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import sympy as sp
+
+from ._store import derivation
 
 tau = sp.Symbol("tau", real=True)
 u = sp.Symbol("u", real=True)
@@ -65,7 +65,7 @@ def basis_of(M: sp.MatrixBase) -> sp.Matrix:
     return M.T * sp.Matrix([1, u, u**2, u**3])
 
 
-@lru_cache(maxsize=None)
+@derivation
 def _conditions() -> tuple[tuple[str, sp.Eq], ...]:
     p = segment()
     dp = sp.diff(p, u)
@@ -84,7 +84,7 @@ def catmull_rom_conditions() -> dict[str, sp.Eq]:
     return dict(_conditions())
 
 
-@lru_cache(maxsize=None)
+@derivation
 def catmull_rom_system() -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
     """The conditions as a linear system A c = b in the unknowns c0..c3."""
     eqs = [e.lhs - e.rhs for _, e in _conditions()]
@@ -93,7 +93,7 @@ def catmull_rom_system() -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
     return sp.ImmutableMatrix(A), sp.ImmutableMatrix(b)
 
 
-@lru_cache(maxsize=None)
+@derivation
 def catmull_rom_coefficients() -> dict[sp.Symbol, sp.Expr]:
     """c0..c3 solved from the four conditions, as expanded expressions in the points."""
     A, b = catmull_rom_system()
@@ -101,7 +101,7 @@ def catmull_rom_coefficients() -> dict[sp.Symbol, sp.Expr]:
     return {ck: sp.expand(sol[k]) for k, ck in enumerate(c)}
 
 
-@lru_cache(maxsize=None)
+@derivation
 def catmull_rom_matrix() -> sp.Matrix:
     """M(tau): row k holds the weights of p_{i-2}, p_{i-1}, p_i, p_{i+1} in c_k.
 
@@ -110,7 +110,7 @@ def catmull_rom_matrix() -> sp.Matrix:
     return sp.ImmutableMatrix(weight_matrix(catmull_rom_coefficients()))
 
 
-@lru_cache(maxsize=None)
+@derivation
 def catmull_rom_basis_functions() -> tuple[sp.Expr, ...]:
     """b1..b4(u): the weights of p_{i-2}..p_{i+1}, i.e. M^T [1, u, u^2, u^3]^T."""
     return tuple(sp.expand(e) for e in basis_of(catmull_rom_matrix()))
@@ -143,7 +143,7 @@ __all__ += [
 ]
 
 
-@lru_cache(maxsize=None)
+@derivation
 def _tangent_conditions() -> tuple[tuple[str, sp.Eq], ...]:
     q = e[0] + e[1] * s + e[2] * s**2
     (qm, q0, qp), (dm, dp) = tangent_points, tangent_deltas
@@ -160,7 +160,7 @@ def nonuniform_tangent_conditions() -> dict[str, sp.Eq]:
     return dict(_tangent_conditions())
 
 
-@lru_cache(maxsize=None)
+@derivation
 def nonuniform_tangent() -> sp.Expr:
     r"""The tangent (d/dt) at q_0: :math:`2\tau\, q'(0)` of the parabola through the
     three points at their knots.
@@ -182,7 +182,7 @@ def _tangent_at(prev, mid, nxt, d_prev, d_next) -> sp.Expr:
     return nonuniform_tangent().subs(mapping, simultaneous=True)
 
 
-@lru_cache(maxsize=None)
+@derivation
 def _nonuniform_conditions() -> tuple[tuple[str, sp.Eq], ...]:
     p = segment()
     dp = sp.diff(p, u)  # d/du = Delta_{i-1} d/dt on this segment
@@ -205,13 +205,13 @@ def nonuniform_conditions() -> dict[str, sp.Eq]:
     return dict(_nonuniform_conditions())
 
 
-@lru_cache(maxsize=None)
+@derivation
 def nonuniform_coefficients() -> dict[sp.Symbol, sp.Expr]:
     """c0..c3 (powers of the local u) solved from :func:`nonuniform_conditions`."""
     return solve_segment(eq for _, eq in _nonuniform_conditions())
 
 
-@lru_cache(maxsize=None)
+@derivation
 def nonuniform_matrix() -> sp.ImmutableMatrix:
     """M(tau, Delta_{i-2}, Delta_{i-1}, Delta_i): row k = weights of p_{i-2}..p_{i+1} in c_k.
 
@@ -220,7 +220,7 @@ def nonuniform_matrix() -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(weight_matrix(nonuniform_coefficients()).applyfunc(sp.factor))
 
 
-@lru_cache(maxsize=None)
+@derivation
 def nonuniform_basis_functions() -> tuple[sp.Expr, ...]:
     """b1..b4(u) of the non-uniform segment: M^T [1, u, u^2, u^3]^T."""
     return tuple(sp.factor(e_) for e_ in basis_of(nonuniform_matrix()))

@@ -30,6 +30,7 @@ import sympy as sp
 
 from . import natural as nat
 from ._common import check_pieces, exact, solve_linear, tidy
+from ._store import derivation
 from .natural import symbol, x
 
 __all__ = [
@@ -124,6 +125,7 @@ c0, c1, c2 = (symbol("c", k) for k in range(3))
 cn, cn1, cn2 = (symbol("c", n, -k) for k in range(3))
 
 
+@derivation
 def not_a_knot_raw_rows() -> tuple[Row, Row]:
     """The not-a-knot conditions as they come: three terms (c_0, c_1, c_2) and
     (c_{n-2}, c_{n-1}, c_n); d_0 = d_1 is (c_1 - c_0)/h_0 = (c_2 - c_1)/h_1."""
@@ -143,7 +145,7 @@ def _interior_row(index) -> Row:
     return Row(dict(zip(cs, (sub(row.lower), sub(row.diag), sub(row.upper)))), sub(row.rhs))
 
 
-@lru_cache(maxsize=None)
+@derivation(calls=[("natural",), ("clamped",), ("not-a-knot",)])
 def boundary_rows(bc: str) -> tuple[Row, Row]:
     r"""First and last row of the system in c_0..c_n for ``bc`` (not periodic).
 
@@ -181,7 +183,7 @@ def boundary_rows(bc: str) -> tuple[Row, Row]:
     return first, last
 
 
-@lru_cache(maxsize=None)
+@derivation
 def periodic_row() -> Row:
     r"""Row 0 of the cyclic system: C1 at a = b with c_n = c_0 and y_n = y_0.
 
@@ -199,7 +201,7 @@ def periodic_row() -> Row:
     return _row(cond, (cn1, c0, c1), (cn1, symbol("h", n, -1)))
 
 
-@lru_cache(maxsize=None)
+@derivation
 def polynomial_continuation() -> tuple[sp.Expr, ...]:
     r"""The last piece re-expanded about :math:`x_n`: coefficients of
     :math:`(x - x_n)^k`, k = 0..3, in :math:`a, b, c, d, h` of that piece.

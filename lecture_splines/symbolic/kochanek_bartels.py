@@ -23,10 +23,9 @@ T = 1 - 2 tau at both points it is the lecture's :math:`M(\tau)`
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import sympy as sp
 
+from ._store import derivation
 from .catmull_rom import (
     basis_of,
     catmull_rom_matrix,
@@ -59,7 +58,7 @@ tcb_end = sp.symbols("T_i C_i B_i", real=True)
 d_in, d_out = sp.symbols("d^in d^out")
 
 
-@lru_cache(maxsize=None)
+@derivation
 def _tangent_rules() -> tuple[tuple[str, sp.Eq], ...]:
     v_minus, v_plus = q_0 - q_m, q_p - q_0
     scale = (1 - T) / 2
@@ -89,7 +88,7 @@ def _tangent(which: str, prev, mid, nxt, tcb) -> sp.Expr:
     return expr.subs(dict(zip((q_m, q_0, q_p, T, C, B), (prev, mid, nxt, *tcb))), simultaneous=True)
 
 
-@lru_cache(maxsize=None)
+@derivation
 def _conditions() -> tuple[tuple[str, sp.Eq], ...]:
     p = segment()
     dp = sp.diff(p, u)
@@ -108,25 +107,26 @@ def kb_conditions() -> dict[str, sp.Eq]:
     return dict(_conditions())
 
 
-@lru_cache(maxsize=None)
+@derivation
 def kb_coefficients() -> dict[sp.Symbol, sp.Expr]:
     """c0..c3 of segment i solved from :func:`kb_conditions`."""
     return solve_segment(eq for _, eq in _conditions())
 
 
-@lru_cache(maxsize=None)
+@derivation
 def kb_matrix() -> sp.ImmutableMatrix:
     """Row k: the weights of p_{i-2}, p_{i-1}, p_i, p_{i+1} in c_k (free symbols: the
     six TCB values of the segment's two points)."""
     return sp.ImmutableMatrix(weight_matrix(kb_coefficients()).applyfunc(sp.factor))
 
 
-@lru_cache(maxsize=None)
+@derivation
 def kb_basis_functions() -> tuple[sp.Expr, ...]:
     """b1..b4(u): M^T [1, u, u^2, u^3]^T."""
     return tuple(sp.expand(e) for e in basis_of(kb_matrix()))
 
 
+@derivation
 def reduces_to_catmull_rom() -> sp.ImmutableMatrix:
     """M with C = B = 0 and T = 1 - 2 tau at both points, minus M(tau): the zero matrix.
 
@@ -141,6 +141,7 @@ def reduces_to_catmull_rom() -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(diff.applyfunc(sp.cancel))
 
 
+@derivation
 def tangent_jump() -> sp.Expr:
     """d^out - d^in at a point: (1 - T) C [(1 + B) v_- - (1 - B) v_+]; zero (C1) iff
     C = 0, T = 1 or (1 + B) v_- = (1 - B) v_+.

@@ -39,6 +39,7 @@ from typing import NamedTuple
 import sympy as sp
 
 from ._common import check_pieces, exact, solve_linear, tidy
+from ._store import derivation
 
 __all__ = [
     "coefficient_formulas",
@@ -95,7 +96,7 @@ def natural_spline_piece(index=i) -> sp.Expr:
     return sum(ck * (x - xi) ** k for k, ck in enumerate(_coefficients(index)))
 
 
-@lru_cache(maxsize=None)
+@derivation(calls=[(n,) for n in (1, 2, 3, 4, 5, 10)])
 def condition_groups(n: int) -> dict[str, dict[str, sp.Eq]]:
     """The conditions of :func:`natural_spline_conditions`, grouped by origin.
 
@@ -250,7 +251,7 @@ def _shift(index, k):
     return index + k if isinstance(index, int) else sp.sympify(index) + k
 
 
-@lru_cache(maxsize=None)
+@derivation
 def coefficient_formulas() -> dict[sp.Symbol, sp.Expr]:
     r"""a_i, b_i, d_i in terms of c_i, c_{i+1} (h_i = x_{i+1} - x_i, c_n = S''(b)/2).
 
@@ -276,7 +277,7 @@ class TridiagonalRow(NamedTuple):
     scale: sp.Expr  # the C1 condition S'_{i-1}(x_i) - S'_i(x_i) = 0 times this
 
 
-@lru_cache(maxsize=None)
+@derivation
 def tridiagonal_row() -> TridiagonalRow:
     r"""Row i (i = 1..n-1) of the system for c, derived from C1 at x_i.
 
@@ -304,7 +305,7 @@ def tridiagonal_row() -> TridiagonalRow:
     return TridiagonalRow(lower, diag, upper, rhs, scale)
 
 
-@lru_cache(maxsize=None)
+@derivation(calls=[(n,) for n in (2, 3, 4)])
 def tridiagonal_system(n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
     """The (n-1) x (n-1) system A c = r for c_1..c_{n-1}, from the 4n conditions.
 
@@ -344,7 +345,7 @@ def tridiagonal_system(n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
 delta_im1, delta_i = symbol("delta", i, -1), symbol("delta", i)
 
 
-@lru_cache(maxsize=None)
+@derivation
 def slope_form() -> dict:
     r"""The row's right-hand side and b_i in the divided differences
     :math:`\delta_i = (y_{i+1} - y_i)/h_i` (each is then computed once, not twice).
@@ -383,7 +384,7 @@ class TangentContinuation(NamedTuple):
     conditions: dict
 
 
-@lru_cache(maxsize=None)
+@derivation
 def tangent_continuation() -> TangentContinuation:
     r"""Property 4 derived: a cubic beyond [a, b] with S'' = 0 there, joined C1.
 
