@@ -94,7 +94,7 @@ def end_conditions(bc: str, count=None) -> dict[str, sp.Eq]:
     last = (n if count is None else count) - 1
     S0, Sl = nat.natural_spline_piece(0), nat.natural_spline_piece(last)
     a, b = symbol("x", 0), symbol("x", last + 1)
-    d = lambda S, k, at: sp.diff(S, x, k).subs(x, at)  # noqa: E731
+    d = lambda S, k, at: sp.diff(S, x, k).xreplace({x: at})  # noqa: E731
     if bc == "natural":
         return {"S''(a) = 0": sp.Eq(d(S0, 2, a), 0), "S''(b) = 0": sp.Eq(d(Sl, 2, b), 0)}
     if bc == "clamped":
@@ -273,12 +273,12 @@ def solve_cubic_spline(xs, ys, bc: str, slopes=(0, 0)):
     data = {symbol("x", k): X[k] for k in range(m + 1)}
     data.update({symbol("y", k): Y[k] for k in range(m + 1)})
     data.update({s_0: exact(slopes[0], "slopes", 0), s_n: exact(slopes[1], "slopes", 1)})
-    eqs = [(e.lhs - e.rhs).subs(data) for e in {**base, **extra}.values()]
+    eqs = [(e.lhs - e.rhs).xreplace(data) for e in {**base, **extra}.values()]  # (symbols by numbers)
     unknowns = nat.natural_spline_unknowns(m)
     A, rhs = sp.linear_eq_to_matrix(eqs, unknowns)
     sol = A.LUsolve(rhs)
     table = sp.ImmutableMatrix(m, 4, list(sol))
-    pieces = tuple(sp.expand(nat.natural_spline_piece(k).subs(data).subs(dict(zip(unknowns, sol))))
+    pieces = tuple(sp.expand(nat.natural_spline_piece(k).xreplace(data).xreplace(dict(zip(unknowns, sol))))
                    for k in range(m))
     return nat.NaturalSplineSolution(table, pieces, X, Y)
 
