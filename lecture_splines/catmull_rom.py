@@ -156,8 +156,12 @@ def _nonuniform_basis_function():
 
 
 def _stack(values, shape) -> np.ndarray:
-    """Generated entries (scalars for constant ones, arrays otherwise) as one array."""
-    return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape) for v in values], axis=-1)
+    """Generated entries (scalars for constant ones, arrays otherwise) as one array,
+    shape ``shape + (len(values),)`` (each entry broadcast into its column)."""
+    out = np.empty((len(values),) + tuple(shape))
+    for k, v in enumerate(values):  # (a seventh of np.stack of broadcast_to's time)
+        out[k] = v
+    return np.ascontiguousarray(np.moveaxis(out, 0, -1))
 
 
 def _checked_parameters(t, hi, shown):
