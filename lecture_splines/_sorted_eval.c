@@ -242,6 +242,20 @@ done:
  * either sweep, and the middle one, is a ratio of principal minors, hence positive:
  * the elimination needs no pivoting and is backward stable like dptsv (tested equal).
  */
+/* Row t, where the two sweeps meet: its pivot's inverse into inv[t], and the
+ * multipliers of rows t + 1 (*lb) and t - 1 (*lt, 0 when t = 0). */
+static void
+middle_pivot(const Py_ssize_t t, const double *d, const double *e, double *inv, double *lb,
+             double *lt)
+{
+    *lb = e[t] * inv[t + 1];
+    *lt = t > 0 ? e[t - 1] * inv[t - 1] : 0.0;
+    double p = d[t] - *lb * e[t];
+    if (t > 0)
+        p -= *lt * e[t - 1];
+    inv[t] = 1.0 / p;
+}
+
 /* The loops of spd_tridiagonal_solve for one right-hand side (k = 1), the same
  * operations in the same order (so the same numbers, bit for bit), with each sweep's
  * last pivot and value in registers: the general loops store them and load them back
@@ -281,12 +295,8 @@ tridiagonal_one(const Py_ssize_t m, const Py_ssize_t t, const double *restrict d
         x[r] = xb;
     }
     { /* the middle row t */
-        const double lb = e[t] * inv[t + 1];
-        const double lt = t > 0 ? e[t - 1] * inv[t - 1] : 0.0;
-        double p = d[t] - lb * e[t];
-        if (t > 0)
-            p -= lt * e[t - 1];
-        inv[t] = 1.0 / p;
+        double lb, lt;
+        middle_pivot(t, d, e, inv, &lb, &lt);
         double acc = b[t] - lb * x[t + 1];
         if (t > 0)
             acc -= lt * x[t - 1];
@@ -370,12 +380,8 @@ spd_tridiagonal_solve(PyObject *self, PyObject *args)
         }
         /* the middle row t (t + 1 <= m - 1 since m >= 2) */
         {
-            const double lb = e[t] * inv[t + 1];
-            const double lt = t > 0 ? e[t - 1] * inv[t - 1] : 0.0;
-            double p = d[t] - lb * e[t];
-            if (t > 0)
-                p -= lt * e[t - 1];
-            inv[t] = 1.0 / p;
+            double lb, lt;
+            middle_pivot(t, d, e, inv, &lb, &lt);
             for (Py_ssize_t c = 0; c < k; c++) {
                 double acc = b[t * k + c] - lb * x[(t + 1) * k + c];
                 if (t > 0)
