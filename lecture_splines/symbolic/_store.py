@@ -9,9 +9,10 @@ one difference: a call with the registered arguments is first looked up in
 derived under: a hash of every ``.py`` file in this folder and SymPy's version.
 
 - A stale store (a derivation edited, another SymPy) is not used: everything is derived
-  afresh, as before. ``make derivations`` (:func:`main`) writes it again; ``tests/test_symbolic_store.py`` fails while it is stale and checks
-  every stored result against a fresh derivation (``sympy.srepr`` equal, so the printed
-  form is the same too).
+  afresh, as before. ``make derivations`` (:func:`main`) writes it again;
+  ``tests/test_symbolic_store.py`` fails while it is stale and checks every stored
+  result against a fresh derivation (``sympy.srepr`` equal, so the printed form is the
+  same too).
 - The results are read back under ``sympy.evaluate(False)``: unpickling rebuilds each
   expression from its arguments, which would otherwise evaluate again (a factored
   ``Mul(1/2, Add(...))`` would be distributed); so they come back exactly as derived.
