@@ -120,7 +120,7 @@ test-fast: $(STAMP) ## the tests without a browser and without nbval (a few minu
 # translations (translations/pl), the exercises and solutions from assignments/source
 # (nbgrader), then re-execute every notebook from a fresh kernel and store its outputs
 # (widget state not stored, so diffs stay small).
-derivations: $(STAMP) ## derive every SymPy formula afresh into lecture_splines/symbolic/derived.pickle (after editing a derivation)
+derivations: $(STAMP) ## derive the SymPy formulas afresh into symbolic/derived.pickle (after editing one)
 	$(BIN)/python -c 'import sys; from lecture_splines.symbolic import _store; sys.exit(_store.main())'
 
 notebooks: $(TEACH_STAMP) derivations ## rebuild the Polish notebooks and the exercises, re-execute every notebook
