@@ -37,8 +37,9 @@ True
 from __future__ import annotations
 
 import contextlib
+import warnings
 
-__all__ = ["COLORS", "BASIS_COLORS", "RC", "MAX_WIDTH", "kw", "use", "context", "legend_outside"]
+__all__ = ["COLORS", "BASIS_COLORS", "RC", "MAX_WIDTH", "kw", "use", "context", "legend_outside", "figure_png"]
 
 #: Colours of the roles (colour-blind safe Okabe-Ito palette where it matters).
 COLORS = {
@@ -138,10 +139,98 @@ def kw(role: str, **overrides) -> dict:
 
 
 def use() -> None:
-    """Apply the course's matplotlib settings (call once, in a notebook's first cell)."""
+    """Apply the course's matplotlib settings (call once, in a notebook's first cell).
+
+    In IPython (a notebook's kernel) this also shows figures through
+    :func:`figure_png`: the same cropped image as IPython's own, drawn once instead of twice.
+    """
     import matplotlib as mpl
 
     mpl.rcParams.update(_rc())
+    _show_figures_with_figure_png()
+
+
+def figure_png(fig, pad_inches=None) -> bytes | None:
+    """The figure as PNG bytes, cropped to its contents plus ``pad_inches`` of margin:
+    the image a notebook shows, drawn once.
+
+    IPython's inline backend crops with ``bbox_inches="tight"``: it lays the figure
+    out, measures its contents, then draws it again with a new renderer at the cropped
+    size, which measures every text and parses every ``$...$`` label a second time.
+    Here the figure is drawn once at its own size (constrained layout,
+    ``figure.constrained_layout.use``, already fits titles, labels and the legends of
+    :func:`legend_outside` inside it) and the pixels are cropped to those that are not
+    the figure's background, with ``pad_inches`` (default ``savefig.pad_inches``, as
+    IPython) of background around them. The ten figures of
+    03_bspline_global_interpolation take 1.7 s instead of 2.4 s. Unlike a tight
+    bounding box, anything drawn outside the figure is not shown.
+
+    ``None`` for a figure with nothing in it (as IPython, which shows no image then).
+    """
+    import io
+
+    import matplotlib as mpl
+    import numpy as np
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.colors import to_rgba
+    from PIL import Image
+
+    if not fig.axes and not fig.lines:
+        return None
+    if pad_inches is None:
+        pad_inches = mpl.rcParams["savefig.pad_inches"]
+    if isinstance(fig.canvas, FigureCanvasAgg):  # pyplot's figures in a notebook
+        # One draw, which runs the layout engine; savefig would lay the figure out in
+        # a draw of its own first.
+        FigureCanvasAgg.draw(fig.canvas)  # (not a subclass's draw: a demo's sends a frame)
+        pixels = np.asarray(fig.canvas.buffer_rgba())
+    else:  # another canvas (or none): Agg's pixels through savefig
+        with io.BytesIO() as raw:
+            fig.savefig(raw, format="rgba", dpi=fig.dpi, facecolor=fig.get_facecolor(),
+                        edgecolor=fig.get_edgecolor())
+            width = int(fig.bbox.width)  # the width of the Agg renderer that drew it
+            pixels = np.frombuffer(raw.getvalue(), np.uint8).reshape(-1, width, 4)
+    background = np.round(np.array(to_rgba(fig.get_facecolor())) * 255).astype(np.uint8)
+    content = np.any(pixels != background, axis=2)
+    rows, cols = np.flatnonzero(content.any(axis=1)), np.flatnonzero(content.any(axis=0))
+    if rows.size:
+        height, width = content.shape
+        edges = [side for side, at_edge in (
+            ("top", rows[0] == 0), ("bottom", rows[-1] == height - 1),
+            ("left", cols[0] == 0), ("right", cols[-1] == width - 1)) if at_edge]
+        if edges:
+            warnings.warn(
+                f"figure_png: the figure's contents reach its {' and '.join(edges)} edge, so "
+                "something there is cut off: make the figure bigger or its legend or titles "
+                "shorter", UserWarning, stacklevel=2)
+        pixels = pixels[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1]
+    pad = max(0, round(pad_inches * fig.dpi))
+    out = np.empty((pixels.shape[0] + 2 * pad, pixels.shape[1] + 2 * pad, 4), np.uint8)
+    out[...] = background
+    out[pad:pad + pixels.shape[0], pad:pad + pixels.shape[1]] = pixels
+    with io.BytesIO() as png:
+        Image.fromarray(out, "RGBA").save(png, format="png")
+        return png.getvalue()
+
+
+def _figure_png_base64(fig):
+    import base64
+
+    data = figure_png(fig)
+    return None if data is None else base64.b64encode(data).decode("ascii")
+
+
+def _show_figures_with_figure_png() -> None:
+    """In IPython, display matplotlib figures as :func:`figure_png` (image/png)."""
+    import sys
+
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    if shell is None:
+        return
+    from matplotlib.figure import Figure
+
+    shell.display_formatter.formatters["image/png"].for_type(Figure, _figure_png_base64)
 
 
 @contextlib.contextmanager
@@ -164,7 +253,8 @@ def legend_outside(target, *, where="top", ncols=None, **kwargs):
         a column of panels).
     where : {"top", "right"}
     ncols : int, optional
-        Columns of a top legend (default: all handles in one row, at most 4).
+        Columns of a top legend (default: all handles in one row, at most 4); fewer
+        while a row would be wider than the figure (long labels, the Polish edition).
     """
     if where not in ("top", "right"):
         raise ValueError(f"where: expected 'top' or 'right', got {where!r}")
@@ -187,8 +277,18 @@ def legend_outside(target, *, where="top", ncols=None, **kwargs):
     kwargs.setdefault("frameon", False)
     if len(axes) > 1 or axes[0] is not target:
         # a Figure: place relative to the figure; constrained layout makes room
-        fig = target
         kwargs["loc"] = "outside upper center" if where == "top" else "outside right upper"
         kwargs.pop("bbox_to_anchor", None)
-        return fig.legend(handles, labels, **kwargs)
-    return target.legend(handles, labels, **kwargs)
+    legend = target.legend(handles, labels, **kwargs)
+    if where == "top":
+        # Fewer columns while the row is wider than the figure (long labels, the
+        # Polish edition): a legend must not be cut off at the figure's edges.
+        fig = legend.figure
+        renderer = getattr(fig.canvas, "get_renderer", lambda: None)()
+        room = fig.bbox.width - 2 * 4 * fig.dpi / 72  # constrained layout's pads
+        while renderer is not None and kwargs["ncols"] > 1 \
+                and legend.get_window_extent(renderer).width > room:
+            legend.remove()
+            kwargs["ncols"] -= 1
+            legend = target.legend(handles, labels, **kwargs)
+    return legend

@@ -36,5 +36,7 @@ def test_notebook_is_stored_executed_without_errors(path):
         assert not errors, f"code cell {i} stored an error: {errors[0].ename}: {errors[0].evalue}"
         stderr = "".join(o.text for o in cell.outputs if o.output_type == "stream" and o.name == "stderr")
         assert "Traceback" not in stderr, f"code cell {i} printed a traceback"
+        # lecture_splines.style.figure_png: a figure whose contents reach its edge is cut off
+        assert "figure_png:" not in stderr, f"code cell {i}: {stderr.strip().splitlines()[0]}"
     exempt = [c for c in code if "nbval-ignore-output" in c.metadata.get("tags", [])]
     assert 3 * len(exempt) <= len(code), f"{len(exempt)} of {len(code)} code cells exempt from nbval"
