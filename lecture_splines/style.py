@@ -39,7 +39,8 @@ from __future__ import annotations
 import contextlib
 import warnings
 
-__all__ = ["COLORS", "BASIS_COLORS", "RC", "MAX_WIDTH", "kw", "use", "context", "legend_outside", "figure_png"]
+__all__ = ["COLORS", "BASIS_COLORS", "RC", "MAX_WIDTH", "kw", "use", "context", "legend_outside",
+           "figure_png"]
 
 #: Colours of the roles (colour-blind safe Okabe-Ito palette where it matters).
 COLORS = {
@@ -161,9 +162,9 @@ def figure_png(fig, pad_inches=None) -> bytes | None:
     ``figure.constrained_layout.use``, already fits titles, labels and the legends of
     :func:`legend_outside` inside it) and the pixels are cropped to those that are not
     the figure's background, with ``pad_inches`` (default ``savefig.pad_inches``, as
-    IPython) of background around them. The ten figures of
-    03_bspline_global_interpolation take 1.7 s instead of 2.4 s. Unlike a tight
-    bounding box, anything drawn outside the figure is not shown.
+    IPython) of background around them: Run All of 03_bspline_global_interpolation
+    (ten figures) takes 5.5 s instead of 6.2 s. Unlike a tight bounding box, anything
+    drawn outside the figure is not shown: it warns when the contents reach an edge.
 
     ``None`` for a figure with nothing in it (as IPython, which shows no image then).
     """
@@ -184,7 +185,7 @@ def figure_png(fig, pad_inches=None) -> bytes | None:
         # a draw of its own first.
         FigureCanvasAgg.draw(fig.canvas)  # (not a subclass's draw: a demo's sends a frame)
         pixels = np.asarray(fig.canvas.buffer_rgba())
-    else:  # another canvas (or none): Agg's pixels through savefig
+    else:  # another canvas (a Figure made without pyplot): Agg's pixels through savefig
         with io.BytesIO() as raw:
             fig.savefig(raw, format="rgba", dpi=fig.dpi, facecolor=fig.get_facecolor(),
                         edgecolor=fig.get_edgecolor())
@@ -285,7 +286,7 @@ def legend_outside(target, *, where="top", ncols=None, **kwargs):
         # Polish edition): a legend must not be cut off at the figure's edges.
         fig = legend.figure
         renderer = getattr(fig.canvas, "get_renderer", lambda: None)()
-        room = fig.bbox.width - 2 * 4 * fig.dpi / 72  # constrained layout's pads
+        room = fig.bbox.width - 2 * 4 * fig.dpi / 72  # 4 pt a side (constrained layout pads 3)
         while renderer is not None and kwargs["ncols"] > 1 \
                 and legend.get_window_extent(renderer).width > room:
             legend.remove()

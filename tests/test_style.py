@@ -43,7 +43,11 @@ def test_figure_png_is_ipythons_tight_crop_drawn_once(monkeypatch):
         tight = _pixels(out.getvalue())
     draws = []
     original = type(fig).draw
-    monkeypatch.setattr(type(fig), "draw", lambda self, renderer: (draws.append(1), original(self, renderer))[1])
+    def counted(self, renderer):
+        draws.append(1)
+        return original(self, renderer)
+
+    monkeypatch.setattr(type(fig), "draw", counted)
     ours = _pixels(style.figure_png(fig))
     assert len(draws) == 1
     # the same picture: the tight box is measured from the artists, ours from the pixels
@@ -71,6 +75,20 @@ def test_figure_png_warns_naming_the_edge_a_figure_is_cut_off_at():
         style.figure_png(fig)
 
 
+def test_figure_png_of_a_figure_made_without_pyplot_is_the_same_image():
+    from matplotlib.figure import Figure
+
+    def draw(fig):
+        ax = fig.subplots()
+        ax.plot([0, 1, 2], [0, 1, 0], label="$C(u)$")
+        ax.set_title("a title")
+        style.legend_outside(ax)
+        return style.figure_png(fig)
+
+    without_pyplot = _pixels(draw(Figure(figsize=(6, 3))))
+    assert np.array_equal(without_pyplot, _pixels(draw(plt.figure(figsize=(6, 3)))))
+
+
 def test_figure_png_of_an_empty_figure_is_none_as_ipythons():
     assert style.figure_png(plt.figure()) is None
 
@@ -80,7 +98,8 @@ def test_use_shows_figures_in_ipython_through_figure_png(monkeypatch):
     from IPython.core.formatters import PNGFormatter
 
     png_formatter = PNGFormatter()
-    shell = types.SimpleNamespace(display_formatter=types.SimpleNamespace(formatters={"image/png": png_formatter}))
+    formatters = types.SimpleNamespace(formatters={"image/png": png_formatter})
+    shell = types.SimpleNamespace(display_formatter=formatters)
     with style.context():
         monkeypatch.setattr(IPython, "get_ipython", lambda: shell)
         style.use()
