@@ -120,8 +120,9 @@ test-fast: $(STAMP) ## the tests without a browser and without nbval (a few minu
 # translations (translations/pl), the exercises and solutions from assignments/source
 # (nbgrader), then re-execute every notebook from a fresh kernel and store its outputs
 # (widget state not stored, so diffs stay small).
-derivations: $(STAMP) ## derive the SymPy formulas afresh into symbolic/derived.pickle (after editing one)
+derivations: $(STAMP) ## derive the SymPy formulas afresh into symbolic/derived.pickle, their numpy code into generated_code.json
 	$(BIN)/python -c 'import sys; from lecture_splines.symbolic import _store; sys.exit(_store.main())'
+	$(BIN)/python -c 'import sys; from lecture_splines import codegen; sys.exit(codegen.main())'
 
 notebooks: $(TEACH_STAMP) derivations ## rebuild the Polish notebooks and the exercises, re-execute every notebook
 	$(BIN)/python -m lecture_splines.teaching.notebook_i18n build

@@ -22,10 +22,7 @@ neighbours at their knots). Tests: ``tests/test_catmull_rom.py`` (uniform) and
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
-import sympy as sp
 
 from . import codegen
 from .i18n import get_language, ngettext
@@ -128,7 +125,7 @@ def _extended_intervals(delta: np.ndarray, ends: str) -> np.ndarray:
     return np.concatenate([delta[:1], delta, delta[-1:]])
 
 
-@lru_cache(maxsize=None)
+@codegen.builder
 def _nonuniform_functions():
     """Numeric (matrix, tangent) from the derivation, built once per process.
 
@@ -139,14 +136,12 @@ def _nonuniform_functions():
     """
     from .symbolic import catmull_rom as sym
 
-    matrix = sp.lambdify((sym.tau, *sym.deltas), list(sym.nonuniform_matrix()),
-                         modules="numpy", cse=True)
-    tangent = sp.lambdify((sym.tau, *sym.tangent_points, *sym.tangent_deltas),
-                          sym.nonuniform_tangent(), modules="numpy", cse=True)
+    matrix = codegen.lambdify((sym.tau, *sym.deltas), list(sym.nonuniform_matrix()))
+    tangent = codegen.lambdify((sym.tau, *sym.tangent_points, *sym.tangent_deltas), sym.nonuniform_tangent())
     return matrix, tangent
 
 
-@lru_cache(maxsize=None)
+@codegen.builder
 def _nonuniform_basis_function():
     """``basis(u, tau, D_{j-1}, D_j, D_{j+1})`` -> b1..b4 (Horner in u), once per process."""
     from .symbolic import catmull_rom as sym

@@ -26,12 +26,10 @@ Tests: ``tests/test_cubic_spline.py`` (scipy as reference).
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
-import sympy as sp
 from scipy.linalg import lapack
 
+from . import codegen
 from ._piecewise_cubic import PiecewiseCubic
 from ._validate import as_real_array, check_choice, check_finite
 from .natural import interior_rows, natural_c, ptsv, tangent_lines
@@ -42,7 +40,7 @@ __all__ = ["BC", "CubicSpline"]
 BC = ("natural", "clamped", "not-a-knot", "periodic")
 
 
-@lru_cache(maxsize=None)
+@codegen.builder
 def _row_functions():
     """Generated boundary rows, once per process.
 
@@ -62,19 +60,15 @@ def _row_functions():
     for bc in ("clamped", "not-a-knot"):
         first, last = ec.boundary_rows(bc)
         rows[bc] = (
-            sp.lambdify(first_args, [first.coefficients[ec.c0], first.coefficients[ec.c1], first.rhs],
-                        modules="numpy", cse=True),
-            sp.lambdify(last_args, [last.coefficients[ec.cn1], last.coefficients[ec.cn], last.rhs],
-                        modules="numpy", cse=True),
+            codegen.lambdify(first_args, [first.coefficients[ec.c0], first.coefficients[ec.c1], first.rhs]),
+            codegen.lambdify(last_args, [last.coefficients[ec.cn1], last.coefficients[ec.cn], last.rhs]),
         )
     row = ec.periodic_row()
-    periodic = sp.lambdify(
+    periodic = codegen.lambdify(
         (symbol("h", n, -1), symbol("h", 0), symbol("y", n, -1), symbol("y", 0), symbol("y", 1)),
         [row.coefficients[ec.cn1], row.coefficients[ec.c0], row.coefficients[ec.c1], row.rhs],
-        modules="numpy", cse=True,
     )
-    continuation = sp.lambdify([symbol(b, n, -1) for b in "abcdh"], list(ec.polynomial_continuation()),
-                               modules="numpy", cse=True)
+    continuation = codegen.lambdify([symbol(b, n, -1) for b in "abcdh"], list(ec.polynomial_continuation()))
     return rows, periodic, continuation
 
 

@@ -14,11 +14,9 @@ Tests: ``tests/test_kochanek_bartels.py``.
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
-import sympy as sp
 
+from . import codegen
 from ._ppoly import horner_rows, power_major
 from ._validate import as_points, as_real_array, check_choice, check_finite, check_nu, exponent
 from .catmull_rom import (
@@ -34,7 +32,7 @@ from .catmull_rom import (
 __all__ = ["KochanekBartels"]
 
 
-@lru_cache(maxsize=None)
+@codegen.builder
 def _functions():
     """Numeric (matrix, outgoing, incoming) from the derivation, built once per process.
 
@@ -43,11 +41,10 @@ def _functions():
     """
     from .symbolic import kochanek_bartels as kb
 
-    matrix = sp.lambdify((*kb.tcb_start, *kb.tcb_end), list(kb.kb_matrix()),
-                         modules="numpy", cse=True)
+    matrix = codegen.lambdify((*kb.tcb_start, *kb.tcb_end), list(kb.kb_matrix()))
     args = (kb.q_m, kb.q_0, kb.q_p, kb.T, kb.C, kb.B)
     rules = [eq.rhs for eq in kb.kb_tangent_rules().values()]  # (out, in)
-    outgoing, incoming = (sp.lambdify(args, r, modules="numpy", cse=True) for r in rules)
+    outgoing, incoming = (codegen.lambdify(args, r) for r in rules)
     return matrix, outgoing, incoming
 
 

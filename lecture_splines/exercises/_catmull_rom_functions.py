@@ -11,10 +11,9 @@ names the kind of input, never the right numbers.
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
 
+from ..codegen import catmull_rom_matrix
 from ..i18n import N_
 from ._core import checker
 from ._natural_functions import _first_wrong, _paused_body, _rng
@@ -23,17 +22,9 @@ __all__ = ["catmull_rom_coefficients_function", "catmull_rom_tangent_function",
            "catmull_rom_curve_function"]
 
 
-@lru_cache(maxsize=None)
-def _matrix_function():
-    import sympy as sp
-
-    from ..symbolic import catmull_rom as cr
-
-    return sp.lambdify(cr.tau, cr.catmull_rom_matrix(), "numpy")
-
-
 def _M(tau: float) -> np.ndarray:
-    return np.array(_matrix_function()(float(tau)), dtype=float)
+    """M(tau), generated from the derivation (:func:`lecture_splines.codegen.catmull_rom_matrix`)."""
+    return catmull_rom_matrix(tau)
 
 
 def _hermite(start, end, t0, t1) -> np.ndarray:
