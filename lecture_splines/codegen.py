@@ -9,20 +9,19 @@ Add a new formula by writing its derivation in :mod:`lecture_splines.symbolic`
 and a small builder here (or in its module), decorated :func:`builder`, that makes
 its functions with :func:`lambdify`, :func:`lambdify_horner` or :func:`matrix_function`.
 
-The generated code is kept (``generated_code.json``)
-----------------------------------------------------
-Printing an expression as Python and finding its common subexpressions is most of the
-first use of a formula (10-50 ms each; 06's Run All made 16 of them). So the source
-``lambdify`` printed for each expression is kept in ``generated_code.json`` beside this
-file, under a SHA-256 of the expression itself (``sympy.srepr`` of the arguments and the
-expressions, and how they are printed): a function whose expression is there is compiled
-from that source (under 1 ms) instead of printed again. Anything else - another
-expression, another SymPy version, the derivation store not current
-(:mod:`lecture_splines.symbolic._store`) - misses and is printed as before: the key is
-the expression, so a stored source is never used for another formula. ``make
-derivations`` writes the file (:func:`main`, after the derivations), and
-``tests/test_codegen_store.py`` fails while a builder's source is missing or differs
-from a fresh ``lambdify``. The file is readable: it is the numeric code of every formula.
+The generated code is kept. Printing an expression as Python and finding its common
+subexpressions is most of the first use of a formula (up to 50 ms each; 06's Run All
+made 16 of them, 0.19 s). So the source ``lambdify`` printed for each expression is kept
+in ``generated_code.json`` beside this file, under a SHA-256 of the expression itself
+(``sympy.srepr`` of the arguments and the expressions, and how they are printed): a
+function whose expression is there is compiled from that source (under 1 ms) instead of
+printed again. Anything else (another expression, another SymPy version) misses and is
+printed as before: the key is the expression, so a stored source serves only the formula
+it was printed from. ``make derivations`` writes the file (:func:`main`, after the
+derivations), and ``tests/test_codegen_store.py`` fails while a builder's source is
+missing or differs from a fresh ``lambdify``. The file is readable: it is the numeric
+code of every formula.
+
 ``LECTURE_SPLINES_DERIVE=1`` ignores it (and the derivations' store);
 ``LECTURE_SPLINES_GENERATE=1`` ignores it only.
 """
