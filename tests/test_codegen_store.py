@@ -151,3 +151,16 @@ def test_a_compiled_function_shows_its_source():
 
     matrix = kochanek_bartels._functions()[0]
     assert inspect.getsource(matrix).startswith("def _lambdifygenerated(")
+
+
+def test_every_module_with_a_builder_is_in_modules():
+    """build_all (make derivations) imports codegen.MODULES: a builder elsewhere would
+    never be kept in the file (every first use of it printed afresh, and no test failing)."""
+    from pathlib import Path
+
+    package = Path(codegen.__file__).parent
+    using = {"lecture_splines." + ".".join(p.relative_to(package).with_suffix("").parts)
+             for p in package.rglob("*.py")
+             if "@builder" in p.read_text(encoding="utf-8")
+             or "@codegen.builder" in p.read_text(encoding="utf-8")}
+    assert using and using <= set(codegen.MODULES), sorted(using - set(codegen.MODULES))
