@@ -1,7 +1,8 @@
-"""Issues 7 and 23, "instant on the projector": latency of each topic demo in a real browser.
+"""Issues 7 and 23, "instant on the projector": latency of every demo in a real browser.
 
 ``python -m benchmarks browser``. JupyterLab + headless Chromium (helpers shared with
-tests/browser/lab.py). For each topic notebook, at two screens - a 1280x720 page and a
+tests/browser/lab.py). For each demo (``lab.DEMOS``: one in each topic notebook 01-04,
+two in 06), at two screens - a 1280x720 page and a
 1920x1080 projector at 150 % zoom (the same CSS page at device pixel ratio 1.5, so a
 figure has 2.25x the pixels) - Run All, then medians over N actions of
 - slider key press -> the canvas shows its final new image (target <= 50 ms),
@@ -201,15 +202,19 @@ def bench_notebook(browser, server: lab.LabServer, name: str, n: int = N_ACTIONS
         if page.locator(f"{lab.PANEL} .ls-caption").count() == 0:
             yield f"{stem}: no .ls-caption in the demo (lecture_splines.widgets placeholder?), not measured"
             return
-        nb.wait_ui()
-        sliders = nb.slider_names()
-        if sliders:
-            stats = key_latencies(nb, sliders[0], n)
-            yield stats.line(f"{stem}: slider {sliders[0]} key -> new image", KEY_TARGET_MS)
-        else:
-            yield f"{stem}: no .ls-slider-* slider"
-        yield drag_latencies(nb, n).line(f"{stem}: drag release -> new image", DRAG_TARGET_MS)
-        yield f"{stem + ': images while dragging':<62s} {paced_drag_fps(nb)}"
+        demos = lab.DEMOS[name]
+        for index, variable in enumerate(demos):
+            where = stem if len(demos) == 1 else f"{stem} {variable}"
+            nb.select_demo(index, variable)
+            nb.wait_ui()
+            sliders = nb.slider_names()
+            if sliders:
+                stats = key_latencies(nb, sliders[0], n)
+                yield stats.line(f"{where}: slider {sliders[0]} key -> new image", KEY_TARGET_MS)
+            else:
+                yield f"{where}: no .ls-slider-* slider"
+            yield drag_latencies(nb, n).line(f"{where}: drag release -> new image", DRAG_TARGET_MS)
+            yield f"{where + ': images while dragging':<62s} {paced_drag_fps(nb)}"
     finally:
         page.context.close()
         server.shutdown_kernels()
@@ -222,7 +227,7 @@ def run(notebooks=None):
         return
     from playwright.sync_api import sync_playwright
 
-    names = [n for n in lab.TOPIC_NOTEBOOKS if not notebooks or any(a in n for a in notebooks)]
+    names = [n for n in lab.DEMOS if not notebooks or any(a in n for a in notebooks)]
     yield (
         f"medians of {N_ACTIONS} actions (after one warm-up) in headless Chromium; "
         "time from keydown / mouseup to the canvas showing its final image"

@@ -35,6 +35,11 @@ TOPIC_NOTEBOOKS = (
     "03_bspline_global_interpolation.ipynb",
     "04_bspline_iterative_pia.ipynb",
 )
+#: Every notebook with demos -> the kernel variables of its demos, in page order (the
+#: k-th code cell whose output holds a caption shows the k-th): 01-04 one each, 06 two.
+DEMOS = {name: ("ui",) for name in TOPIC_NOTEBOOKS} | {
+    "06_beyond_the_lecture.ipynb": ("curves_ui", "functions_ui"),
+}
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
     "--headless",
@@ -388,6 +393,18 @@ class Notebook:
 
     def __init__(self, page, server: LabServer, name: str):
         self.page, self.server, self.name = page, server, name
+        # The demo the helpers act on: the last one (``ui``) until select_demo().
+        self.demo_index, self.ui_var = None, "ui"
+
+    def select_demo(self, index: int, variable: str) -> "Notebook":
+        """Act on the ``index``-th demo of the page (0-based, in page order), which is
+        ``variable`` in the kernel; the page's helpers (lsUiCell) follow."""
+        self.demo_index, self.ui_var = index, variable
+        self.page.evaluate("(k) => { window.lsDemoIndex = k; }", index)
+        cell = self.ui_cell
+        cell.wait_for(state="attached", timeout=60_000)
+        cell.scroll_into_view_if_needed()  # on screen, as the student sees it
+        return self
 
     # -- open / run
 
@@ -456,8 +473,10 @@ class Notebook:
 
     @property
     def ui_cell(self):
-        """The code cell whose output holds the caption (the notebook's demo)."""
-        return self.page.locator(f"{PANEL} .jp-CodeCell:has(.ls-caption)").last
+        """The code cell whose output holds the caption of the selected demo (the last
+        one unless select_demo() chose another)."""
+        cells = self.page.locator(f"{PANEL} .jp-CodeCell:has(.ls-caption)")
+        return cells.last if self.demo_index is None else cells.nth(self.demo_index)
 
     def ui_output(self):
         return self.ui_cell.locator(".jp-Cell-outputArea").first
@@ -508,14 +527,23 @@ class Notebook:
         )
         return self.image_hash()
 
-    def wait_caption_not(self, old: str, contains: str = "", timeout: float = UPDATE_TIMEOUT) -> str:
+    def wait_caption_not(self, old: str, contains: str | tuple = "", timeout: float = UPDATE_TIMEOUT) -> str:
+        """Wait until the caption differs from ``old`` and holds ``contains`` (a string,
+        or a tuple of strings: any one of them)."""
+        parts = [contains] if isinstance(contains, str) else list(contains)
         self.page.wait_for_function(
             JS_HELPERS
-            + "([old, part]) => { const c = lsUiCell().querySelector('.ls-caption');"
-            " const t = c ? c.innerText.trim() : ''; return t !== old && t.includes(part); }",
-            arg=[old, contains], timeout=timeout * 1000, polling=50,
+            + "([old, parts]) => { const c = lsUiCell().querySelector('.ls-caption');"
+            " const t = c ? c.innerText.trim() : ''; return t !== old && parts.some(p => t.includes(p)); }",
+            arg=[old, parts], timeout=timeout * 1000, polling=50,
         )
         return self.caption()
+
+    @staticmethod
+    def caption_value(readout: str) -> tuple:
+        """How a caption names a slider's value: ``name = 0.55``, or as an entry of a
+        triple, ``TCB = (0.05, 0.00, 0.00)`` (06's Kochanek-Bartels sliders)."""
+        return (f"= {readout}", f"({readout},", f", {readout},", f", {readout})")
 
     def press_slider(self, name: str, key: str | None = None) -> str:
         """Focus the slider's handle and press one arrow key; return the key pressed.
@@ -574,13 +602,15 @@ class Notebook:
         data = self.page.evaluate(JS_HELPERS + "() => lsImageCanvas().toDataURL('image/png')")
         return _png_array(data.split(",", 1)[1])
 
-    def kernel_image(self, variable: str = "ui"):
-        """What the kernel's figure holds now (RGBA uint8 array of ``ui.fig.canvas``)."""
+    def kernel_image(self, variable: str | None = None):
+        """What the kernel's figure holds now (RGBA uint8 array of ``ui.fig.canvas``;
+        ``variable`` defaults to the selected demo's)."""
         import ast
         import base64
 
         import numpy as np
 
+        variable = variable or self.ui_var
         rgba = f"__import__('numpy').asarray({variable}.fig.canvas.buffer_rgba())"
         expr = f"({rgba}.shape, __import__('base64').b64encode({rgba}.tobytes()).decode())"
         shape, b64 = ast.literal_eval(self.server.kernel_eval(self.name, expr))
@@ -611,12 +641,15 @@ def image_mismatch(a, b) -> float:
     return float((np.abs(a.astype(int) - b.astype(int)).max(axis=-1) > 8).mean())
 
 
-# In-page helpers. The demo cell is the last code cell holding a caption; its image
-# canvas is the first canvas of its .ls-figure div.
+# In-page helpers. The demo cell is the last code cell holding a caption, or the
+# window.lsDemoIndex-th (Notebook.select_demo); its image canvas is the first canvas of
+# its .ls-figure div.
 JS_HELPERS = f"const PANEL = '{PANEL}';" + r"""
 const lsUiCell = () => {
   const cells = [...document.querySelectorAll(PANEL + ' .jp-CodeCell')]
     .filter(c => c.querySelector('.ls-caption'));
+  const k = window.lsDemoIndex;
+  if (k !== undefined && k !== null) return cells[k] || null;
   return cells.length ? cells[cells.length - 1] : null;
 };
 const lsImageCanvas = () => {

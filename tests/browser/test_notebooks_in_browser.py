@@ -1,14 +1,15 @@
-"""Issue 7: every topic notebook runs in JupyterLab in a real browser and its demo responds.
+"""Issue 7: every notebook with demos runs in JupyterLab in a real browser and its demos respond.
 
-Per notebook: open it in headless Chromium, wait for an idle kernel, Run All, no error
-output; then press a key on every slider (the caption must name the new value and the
-figure must change) and drag data point 1 (the kernel must see the point at the release
-position, read from the hidden .ls-geometry widget, and the figure must change; the
-caption names only control values, so it is checked to stay valid, not to change), then
-drag it back slowly. After the slider steps and after each drag the canvas in the
+Per notebook (``lab.DEMOS``: 01-04 one demo each, 06 two): open it in headless Chromium,
+wait for an idle kernel, Run All, no error output; then, for each demo, press a key on
+every slider (the caption must name the new value and the figure must change) and drag
+data point 1 (the kernel must see the point at the release position, read from the
+hidden .ls-geometry widget, and the figure must change; the caption names only control
+values, so it is checked to stay valid, not to change), then drag it back slowly. After the slider steps and after each drag the canvas in the
 browser must equal the kernel's figure pixel for pixel (read through a second kernel
 client): captions and geometry can be right while the student sees stale curves.
-A screenshot of the demo's output cell is saved to tests/browser/screenshots/<notebook>.png.
+A screenshot of each demo's output cell is saved to tests/browser/screenshots/<notebook>.png
+(06: <notebook>-<variable>.png).
 Speed is measured in benchmarks/bench_browser.py, not here.
 """
 import json
@@ -63,7 +64,7 @@ def _assert_browser_shows_kernel_figure(nb, after):
     _within(f"the canvas to settle after {after}", nb.wait_image_quiet)
     kernel, shown = nb.kernel_image(), nb.browser_image()
     mismatch = lab.image_mismatch(kernel, shown)
-    stem = f"MISMATCH-{nb.name.removesuffix('.ipynb')}"
+    stem = f"MISMATCH-{nb.name.removesuffix('.ipynb')}" + ("" if nb.ui_var == "ui" else f"-{nb.ui_var}")
     if mismatch > MAX_MISMATCH:
         from PIL import Image
 
@@ -92,8 +93,9 @@ def _to_data(nb, points_px):
     import ast
 
     pts = ", ".join(f"({x!r}, {y!r})" for x, y in points_px)
-    expr = (f"(lambda r: ui.ax.transData.inverted().transform("
-            f"[(x * r, ui.fig.bbox.height - y * r) for x, y in [{pts}]]).tolist())(ui._device_ratio())")
+    ui = nb.ui_var
+    expr = (f"(lambda r: {ui}.ax.transData.inverted().transform("
+            f"[(x * r, {ui}.fig.bbox.height - y * r) for x, y in [{pts}]]).tolist())({ui}._device_ratio())")
     return ast.literal_eval(nb.server.kernel_eval(nb.name, expr))
 
 
@@ -116,7 +118,8 @@ def _drag_and_wait(nb, index, dx, dy, steps=8):
     deadline = time.monotonic() + lab.UPDATE_TIMEOUT
     what = f"dragging point {index} from {start} to {target} (canvas px) in {steps} moves"
     while True:
-        p, dragging = ast.literal_eval(nb.server.kernel_eval(nb.name, f"(ui.points[{index}].tolist(), ui._drag_index)"))
+        p, dragging = ast.literal_eval(
+            nb.server.kernel_eval(nb.name, f"({nb.ui_var}.points[{index}].tolist(), {nb.ui_var}._drag_index)"))
         at = [abs(p[k] - t[k]) <= tol[k] for k in (0, 1)]
         kept = [abs(p[k] - s[k]) <= tol[k] for k in (0, 1)]
         if dragging is None and all(a or k for a, k in zip(at, kept)) and any(at):
@@ -128,8 +131,8 @@ def _drag_and_wait(nb, index, dx, dy, steps=8):
         time.sleep(0.1)
 
 
-@pytest.mark.parametrize("name", lab.TOPIC_NOTEBOOKS)
-def test_notebook_runs_and_its_demo_responds(lab_server, page, name):
+@pytest.mark.parametrize("name", list(lab.DEMOS))
+def test_notebook_runs_and_its_demos_respond(lab_server, page, name):
     assert (lab_server.notebook_dir / name).exists(), f"notebooks/{name} does not exist"
     nb = lab.Notebook(page, lab_server, name).open()
     nb.run_all()
@@ -138,47 +141,59 @@ def test_notebook_runs_and_its_demo_responds(lab_server, page, name):
     collapsed = set(nb.collapsed())  # no prompt number shown; run_all() waited for the kernel
     unrun = [(i, p) for i, p in enumerate(nb.prompts()) if not p.strip("[]:").isdigit() and i not in collapsed]
     assert all(p == "[ ]:" for _, p in unrun), f"cells still running after Run All: {unrun}"
-    assert page.locator(f"{lab.PANEL} .ls-caption").count() >= 1, (
-        "the demo shows no .ls-caption (is lecture_splines.widgets still a placeholder?)"
+    demos = lab.DEMOS[name]
+    shown = page.locator(f"{lab.PANEL} .ls-caption").count()
+    assert shown == len(demos), (
+        f"the notebook shows {shown} demo(s) with a .ls-caption, expected {len(demos)} ({', '.join(demos)}); "
+        "is lecture_splines.widgets still a placeholder?"
     )
+    for index, variable in enumerate(demos):
+        _demo_responds(nb.select_demo(index, variable), lab_server, name)
+    assert page.lab_errors == [], f"JavaScript errors: {page.lab_errors}"
+
+
+def _demo_responds(nb, lab_server, name):
+    """The selected demo (nb.ui_var in the kernel): sliders, a drag and a slow drag back."""
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
+    ui, page = nb.ui_var, nb.page
     try:
         nb.wait_ui()
     except PlaywrightTimeout:
         pytest.fail(
-            "the demo's figure showed no image within 60 s; "
+            f"the demo {ui}'s figure showed no image within 60 s; "
             f"problems: {nb.problems()}; console errors: {page.lab_console[-10:]}",
             pytrace=False,
         )
 
     names = nb.slider_names()
-    assert names, "the demo has no .ls-slider-* slider"
+    assert names, f"the demo {ui} has no .ls-slider-* slider"
     for slider in names:
         caption, image = nb.caption(), nb.image_hash()
         key = nb.press_slider(slider)
         readout = nb.slider_readout(slider)
-        what = f"{key} on slider {slider!r} (readout {readout!r}, caption was {caption!r})"
-        _within(f"the caption to name the new value after {what}", nb.wait_caption_not, caption, f"= {readout}")
+        what = f"{key} on slider {slider!r} of {ui} (readout {readout!r}, caption was {caption!r})"
+        _within(f"the caption to name the new value after {what}", nb.wait_caption_not, caption,
+                nb.caption_value(readout))
         _within(f"the figure to change after {what}", nb.wait_image_not, image)
-    _assert_browser_shows_kernel_figure(nb, "the slider steps")
+    _assert_browser_shows_kernel_figure(nb, f"the slider steps of {ui}")
 
     geometry, image, valid = nb.geometry(), nb.image_hash(), nb.message() == ""
-    point0 = lab_server.kernel_eval(name, "ui.points[0].tolist()")
+    point0 = lab_server.kernel_eval(name, f"{ui}.points[0].tolist()")
     start, target, what = _drag_and_wait(nb, 1, *_drag_vector(geometry, 1))
-    _within(f"the figure to change after {what}", nb.wait_image_not, image)
+    _within(f"the figure to change after {what} in {ui}", nb.wait_image_not, image)
     # (in data coordinates: a demo whose view is fitted at every edit, 03's, moves the
     # pixels of every point when the view changes)
-    assert lab_server.kernel_eval(name, "ui.points[0].tolist()") == point0, "dragging point 1 moved point 0"
+    assert lab_server.kernel_eval(name, f"{ui}.points[0].tolist()") == point0, f"dragging point 1 of {ui} moved point 0"
     # The caption names the controls (unchanged by a drag); a valid state stays valid.
     if valid:
-        assert "invalid" not in nb.caption() and nb.message() == "", (nb.caption(), nb.message())
+        assert "invalid" not in nb.caption() and nb.message() == "", (ui, nb.caption(), nb.message())
     nb.wait_image_quiet()
-    nb.screenshot(SCREENSHOTS / f"{name.removesuffix('.ipynb')}.png")
-    _assert_browser_shows_kernel_figure(nb, what)
+    shot = name.removesuffix(".ipynb") + ("" if ui == "ui" else f"-{ui}")
+    nb.screenshot(SCREENSHOTS / f"{shot}.png")
+    _assert_browser_shows_kernel_figure(nb, f"{what} in {ui}")
 
     # A slower drag back (more mouse moves, as a student's hand makes).
     back = nb.geometry()["points_px"][1]
     _, _, what = _drag_and_wait(nb, 1, start[0] - back[0], start[1] - back[1], steps=25)
-    _assert_browser_shows_kernel_figure(nb, what)
-    assert page.lab_errors == [], f"JavaScript errors: {page.lab_errors}"
+    _assert_browser_shows_kernel_figure(nb, f"{what} in {ui}")
