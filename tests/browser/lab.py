@@ -396,14 +396,16 @@ class Notebook:
         # The demo the helpers act on: the last one (``ui``) until select_demo().
         self.demo_index, self.ui_var = None, "ui"
 
-    def select_demo(self, index: int, variable: str) -> "Notebook":
+    def select_demo(self, index: int, variable: str, scroll: bool = True) -> "Notebook":
         """Act on the ``index``-th demo of the page (0-based, in page order), which is
-        ``variable`` in the kernel; the page's helpers (lsUiCell) follow."""
+        ``variable`` in the kernel; the page's helpers (lsUiCell) follow. ``scroll``:
+        bring it on screen (not in a deck, where the deck shows one slide at a time)."""
         self.demo_index, self.ui_var = index, variable
         self.page.evaluate("(k) => { window.lsDemoIndex = k; }", index)
         cell = self.ui_cell
         cell.wait_for(state="attached", timeout=60_000)
-        cell.scroll_into_view_if_needed()  # on screen, as the student sees it
+        if scroll:
+            cell.scroll_into_view_if_needed()  # on screen, as the student sees it
         return self
 
     # -- open / run

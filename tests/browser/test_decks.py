@@ -4,7 +4,8 @@ Per notebook and screen: open the notebook, Run All, select the first cell and s
 the deck from the notebook toolbar; the deck starts at the title slide. Step with
 Space, the key that visits every fragment, subslide and slide (at most
 lab.DECK_STEP_LIMIT presses), until the demo's caption is on the
-current slide, whatever the slide metadata in between. On that slide: the text and the
+current slide, whatever the slide metadata in between (06: its first demo, then on to
+its second, each checked as below). On that slide: the text and the
 demo are presentation-sized and the whole demo output fits on the screen; one key on
 the first slider (τ on notebook 02) changes the caption, a drag moves data point 1, and
 after each the canvas equals the kernel's figure pixel for pixel.
@@ -12,7 +13,7 @@ after each the canvas equals the kernel's figure pixel for pixel.
 Screens: 1280x720 at 100 % zoom, and 1920x1080 at 150 % browser zoom (the README's
 advice), which lays the slide out in the same 1280x720 CSS pixels at 1.5 device pixels
 each. Screenshots: tests/browser/screenshots/deck-<notebook>-<W>x<H>.png (the Polish
-deck of 02 too: deck-pl-02_catmull_rom-...).
+deck of 02 too: deck-pl-02_catmull_rom-...; 06: deck-06_beyond_the_lecture-<demo>-...).
 """
 import time
 
@@ -25,7 +26,9 @@ from test_notebooks_in_browser import _assert_browser_shows_kernel_figure, _drag
 pytestmark = pytest.mark.browser
 
 # (and the Polish deck of 02: longer words, the same slides)
-DECKS = ("02_catmull_rom.ipynb", "03_bspline_global_interpolation.ipynb", "pl/02_catmull_rom.ipynb")
+# (and 06, whose two demos are on two slides: the deck is stepped to each in turn)
+DECKS = ("02_catmull_rom.ipynb", "03_bspline_global_interpolation.ipynb", "pl/02_catmull_rom.ipynb",
+         "06_beyond_the_lecture.ipynb")
 SCREENS = {  # name -> (CSS viewport, device pixels per CSS pixel)
     "1280x720": ({"width": 1280, "height": 720}, 1),
     "1920x1080": ({"width": 1280, "height": 720}, 1.5),
@@ -84,9 +87,27 @@ def test_deck_reaches_the_demo_and_it_is_live(lab_server, deck_page, name, reque
     first_text = f"document.querySelector('{lab.PANEL} .jp-Cell .jp-RenderedMarkdown p')"
     text_px = _font_px(page, first_text)
     assert text_px >= MIN_TEXT_PX, f"slide text is {text_px} px, want >= {MIN_TEXT_PX} (overrides.json installed?)"
+    demos = lab.DEMOS.get(name.removeprefix("pl/"), ("ui",))
+    steps = []
+    for index, variable in enumerate(demos):
+        if len(demos) > 1:
+            nb.select_demo(index, variable, scroll=False)
+        steps.append(_demo_in_deck_is_live(nb, deck, lab_server, name, screen, first=index == 0))
+    deck.stop()
+    assert not deck.presenting(), "Esc (and the stop button) did not leave the deck"
+    assert page.lab_errors == [], f"JavaScript errors: {page.lab_errors}"
+    print(f"\n{name} {screen}: open + Run All {t_run - t0:.1f} s, {steps} steps to the demo(s), "
+          f"deck + demo {time.monotonic() - t_run:.1f} s")
+
+
+def _demo_in_deck_is_live(nb, deck, lab_server, name, screen, first):
+    """Step the deck on to the selected demo's slide: the demo is presentation-sized and
+    on the screen, and a slider key and a drag work there (the canvas then equal to the
+    kernel's figure). Returns the deck's steps so far."""
+    page = nb.page
     steps = deck.step_to_demo()
     slides = _slide_starts(lab_server.notebook_dir / name)
-    if len(slides) > 1:  # the notebook is cut into slides: the demo is not on the title slide
+    if len(slides) > 1 and first:  # the notebook is cut into slides: the demo is not on the title slide
         assert steps >= 1, f"the demo was on the title slide (slides start at cells {slides})"
     assert deck.presenting(), "the deck stopped presenting while stepping"
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
@@ -94,10 +115,12 @@ def test_deck_reaches_the_demo_and_it_is_live(lab_server, deck_page, name, reque
     try:
         nb.wait_ui()
     except PlaywrightTimeout:
-        pytest.fail(f"the demo's canvas showed no image on its slide; problems: {nb.problems()}", pytrace=False)
+        pytest.fail(f"the demo {nb.ui_var}'s canvas showed no image on its slide; problems: {nb.problems()}",
+                    pytrace=False)
 
     # Presentation-sized, and the whole demo output on the screen.
-    caption_px = _font_px(page, f"document.querySelector('{lab.PANEL} .jp-CodeCell:has(.ls-caption) .ls-caption')")
+    caption_px = float(nb.ui_cell.locator(".ls-caption").first.evaluate(
+        "e => parseFloat(getComputedStyle(e).fontSize)"))
     assert caption_px >= MIN_WIDGET_TEXT_PX, f"the caption is {caption_px} px, want >= {MIN_WIDGET_TEXT_PX}"
     out = nb.ui_output()
     out.scroll_into_view_if_needed()
@@ -105,7 +128,8 @@ def test_deck_reaches_the_demo_and_it_is_live(lab_server, deck_page, name, reque
     assert box and box["height"] <= height, f"the demo output is {box and box['height']:.0f} px tall, the screen {height}"
     canvas = nb.top_canvas_box()
     assert canvas["width"] >= MIN_CANVAS_SHARE * page.viewport_size["width"], canvas
-    shot = SCREENSHOTS / f"deck-{name.removesuffix('.ipynb').replace('/', '-')}-{screen}.png"
+    demo = "" if nb.ui_var == "ui" else f"-{nb.ui_var}"
+    shot = SCREENSHOTS / f"deck-{name.removesuffix('.ipynb').replace('/', '-')}{demo}-{screen}.png"
     SCREENSHOTS.mkdir(exist_ok=True)
 
     # The slider: τ where there is one, else the first.
@@ -116,7 +140,8 @@ def test_deck_reaches_the_demo_and_it_is_live(lab_server, deck_page, name, reque
     key = nb.press_slider(slider)
     readout = nb.slider_readout(slider)
     what = f"{key} on slider {slider!r} in the deck (readout {readout!r}, caption was {caption!r})"
-    _within(f"the caption to name the new value after {what}", nb.wait_caption_not, caption, f"= {readout}")
+    _within(f"the caption to name the new value after {what}", nb.wait_caption_not, caption,
+            nb.caption_value(readout))
     _within(f"the figure to change after {what}", nb.wait_image_not, image)
     _assert_browser_shows_kernel_figure(nb, f"{what}")
 
@@ -128,8 +153,4 @@ def test_deck_reaches_the_demo_and_it_is_live(lab_server, deck_page, name, reque
     _assert_browser_shows_kernel_figure(nb, what)
     assert deck.presenting() and deck.demo_on_slide(), "the deck left the demo's slide during the demo"
     page.screenshot(path=str(shot))
-    deck.stop()
-    assert not deck.presenting(), "Esc (and the stop button) did not leave the deck"
-    assert page.lab_errors == [], f"JavaScript errors: {page.lab_errors}"
-    print(f"\n{name} {screen}: open + Run All {t_run - t0:.1f} s, {steps} steps to the demo, "
-          f"deck + demo {time.monotonic() - t_run:.1f} s")
+    return steps
