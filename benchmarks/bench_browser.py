@@ -2,9 +2,9 @@
 
 ``python -m benchmarks browser``. JupyterLab + headless Chromium (helpers shared with
 tests/browser/lab.py). For each demo (``lab.DEMOS``: one in each topic notebook 01-04,
-two in 06), at two screens - a 1280x720 page and a
-1920x1080 projector at 150 % zoom (the same CSS page at device pixel ratio 1.5, so a
-figure has 2.25x the pixels) - Run All, then medians over N actions of
+two in 06), at two screens - a 1280x720 page and a 1920x1080 projector at 150 % zoom
+(the same CSS page at device pixel ratio 1.5, so a figure has 2.25x the pixels) - Run
+All, then medians over N actions of
 - slider key press -> the canvas shows its final new image (target <= 50 ms),
 - drag release (mouseup) -> the canvas shows its final new image (target <= 80 ms),
 and one paced drag (a move every 16 ms, as a hand at 60 Hz, for about a second, on the

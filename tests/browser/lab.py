@@ -408,6 +408,12 @@ class Notebook:
             cell.scroll_into_view_if_needed()  # on screen, as the student sees it
         return self
 
+    @property
+    def demo_suffix(self) -> str:
+        """``-<variable>`` for a selected demo other than ``ui`` (06's), else ``""``: what
+        screenshot names add after the notebook's."""
+        return "" if self.ui_var == "ui" else f"-{self.ui_var}"
+
     # -- open / run
 
     def open(self) -> "Notebook":

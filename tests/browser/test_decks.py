@@ -128,8 +128,7 @@ def _demo_in_deck_is_live(nb, deck, lab_server, name, screen, first):
     assert box and box["height"] <= height, f"the demo output is {box and box['height']:.0f} px tall, the screen {height}"
     canvas = nb.top_canvas_box()
     assert canvas["width"] >= MIN_CANVAS_SHARE * page.viewport_size["width"], canvas
-    demo = "" if nb.ui_var == "ui" else f"-{nb.ui_var}"
-    shot = SCREENSHOTS / f"deck-{name.removesuffix('.ipynb').replace('/', '-')}{demo}-{screen}.png"
+    shot = SCREENSHOTS / f"deck-{name.removesuffix('.ipynb').replace('/', '-')}{nb.demo_suffix}-{screen}.png"
     SCREENSHOTS.mkdir(exist_ok=True)
 
     # The slider: τ where there is one, else the first.

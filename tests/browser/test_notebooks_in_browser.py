@@ -5,9 +5,10 @@ wait for an idle kernel, Run All, no error output; then, for each demo, press a 
 every slider (the caption must name the new value and the figure must change) and drag
 data point 1 (the kernel must see the point at the release position, read from the
 hidden .ls-geometry widget, and the figure must change; the caption names only control
-values, so it is checked to stay valid, not to change), then drag it back slowly. After the slider steps and after each drag the canvas in the
-browser must equal the kernel's figure pixel for pixel (read through a second kernel
-client): captions and geometry can be right while the student sees stale curves.
+values, so it is checked to stay valid, not to change), then drag it back slowly. After
+the slider steps and after each drag the canvas in the browser must equal the kernel's
+figure pixel for pixel (read through a second kernel client): captions and geometry can
+be right while the student sees stale curves.
 A screenshot of each demo's output cell is saved to tests/browser/screenshots/<notebook>.png
 (06: <notebook>-<variable>.png).
 Speed is measured in benchmarks/bench_browser.py, not here.
@@ -64,7 +65,7 @@ def _assert_browser_shows_kernel_figure(nb, after):
     _within(f"the canvas to settle after {after}", nb.wait_image_quiet)
     kernel, shown = nb.kernel_image(), nb.browser_image()
     mismatch = lab.image_mismatch(kernel, shown)
-    stem = f"MISMATCH-{nb.name.removesuffix('.ipynb')}" + ("" if nb.ui_var == "ui" else f"-{nb.ui_var}")
+    stem = f"MISMATCH-{nb.name.removesuffix('.ipynb')}{nb.demo_suffix}"
     if mismatch > MAX_MISMATCH:
         from PIL import Image
 
@@ -189,8 +190,7 @@ def _demo_responds(nb, lab_server, name):
     if valid:
         assert "invalid" not in nb.caption() and nb.message() == "", (ui, nb.caption(), nb.message())
     nb.wait_image_quiet()
-    shot = name.removesuffix(".ipynb") + ("" if ui == "ui" else f"-{ui}")
-    nb.screenshot(SCREENSHOTS / f"{shot}.png")
+    nb.screenshot(SCREENSHOTS / f"{name.removesuffix('.ipynb')}{nb.demo_suffix}.png")
     _assert_browser_shows_kernel_figure(nb, f"{what} in {ui}")
 
     # A slower drag back (more mouse moves, as a student's hand makes).
