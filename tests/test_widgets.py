@@ -312,12 +312,42 @@ def test_dom_contract_classes(interactive):
         assert toggle.value is False
 
 
+class FrameDecoder:
+    """A browser view of the figure widget, decoding frames as _figure.js does: it keeps
+    the image it shows, applies a delta only to the frame the delta names (``base``) and
+    otherwise asks for the whole image (``resync``, in ``asked``)."""
+
+    def __init__(self):
+        self.seq, self.pixels, self.asked = None, None, []
+
+    def __call__(self, content, buffers):
+        """Apply one frame message; return the image shown after it (h, w, 4)."""
+        width, height, base = content["width"], content["height"], content["base"]
+        if base is not None and (self.pixels is None or self.seq != base or self.pixels.shape != (height * width,)):
+            self.asked.append({"type": "resync"})
+            return self.image(content)
+        values = np.frombuffer(buffers[0], dtype=np.uint32)
+        lengths = np.frombuffer(buffers[1], dtype="<u4").astype(np.int64)
+        skip = lengths >= 1 << 31
+        counts = np.where(skip, lengths - (1 << 31), lengths)
+        assert counts.sum() == width * height and values.size == (~skip).sum()
+        if base is None:
+            assert not skip.any()  # a whole frame sets every pixel
+            self.pixels = np.zeros(width * height, np.uint32)
+        ends = np.cumsum(counts)
+        for value, start, end in zip(values, (ends - counts)[~skip], ends[~skip]):
+            self.pixels[start:end] = value
+        self.seq = content["seq"]
+        return self.image(content)
+
+    def image(self, content):
+        return None if self.pixels is None else self.pixels.view(np.uint8).reshape(content["height"], content["width"], 4)
+
+
 def decode_frame(content, buffers):
-    """A frame message of the figure widget as the browser decodes it (_figure.js)."""
-    values = np.frombuffer(buffers[0], dtype=np.uint32)
-    lengths = np.frombuffer(buffers[1], dtype="<u4")
-    pixels = np.repeat(values, lengths).view(np.uint8)
-    return pixels.reshape(content["height"], content["width"], 4)
+    """A whole frame (the first a view gets) as the browser decodes it (_figure.js)."""
+    assert content["base"] is None, "a delta frame: decode it with the FrameDecoder of the view that got the frames before"
+    return FrameDecoder()(content, buffers).copy()
 
 
 def sent_messages(ui, monkeypatch):
@@ -346,9 +376,12 @@ def test_figure_widget_sends_exact_frames_once_a_browser_is_ready(monkeypatch):
     ui.controls["tau"].value = 0.8  # a slider move blits and sends one frame
     frames = [(c, b) for c, b in sent if c["type"] == "frame"]
     assert len(frames) == 2  # the current image on "ready", then the new one
-    np.testing.assert_array_equal(decode_frame(*frames[-1]), np.asarray(ui.canvas.buffer_rgba()))
-    before = decode_frame(*frames[0])
-    assert before.shape == (CANVAS_PX[1], CANVAS_PX[0], 4) and not np.array_equal(before, decode_frame(*frames[1]))
+    view = FrameDecoder()
+    before = view(*frames[0]).copy()
+    assert before.shape == (CANVAS_PX[1], CANVAS_PX[0], 4)
+    assert frames[1][0]["base"] == frames[0][0]["seq"]  # the second is a delta on the first
+    np.testing.assert_array_equal(view(*frames[1]), np.asarray(ui.canvas.buffer_rgba()))
+    assert not np.array_equal(before, view.image(frames[1][0])) and view.asked == []
 
 
 @pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
@@ -379,8 +412,10 @@ def test_figure_widget_answers_every_mouse_message_after_its_frame(monkeypatch):
     every message is answered exactly once, even a malformed one: by the last frame it
     drew, flagged "ack" (the frame equal to the figure then), or by a bare "ack"."""
     ui = catmull_rom_ui()
-    browser_says(ui, {"type": "ready", "ratio": 1})
     sent = sent_messages(ui, monkeypatch)
+    browser_says(ui, {"type": "ready", "ratio": 1})
+    view = FrameDecoder()
+    view(*sent.pop())
     x, y = pixel(ui, ui.points[1])
     for name, dx in (("press", 0), ("move", 10), ("move", 20), ("release", 25)):
         browser_says(ui, {"type": "mouse", "name": name, "x": x + dx, "y": HEIGHT_PX - y, "button": 1})
@@ -389,7 +424,7 @@ def test_figure_widget_answers_every_mouse_message_after_its_frame(monkeypatch):
         else:
             (content, buffers), = sent
             assert content["type"] == "frame" and content["ack"] is True
-            np.testing.assert_array_equal(decode_frame(content, buffers), np.asarray(ui.canvas.buffer_rgba()))
+            np.testing.assert_array_equal(view(content, buffers), np.asarray(ui.canvas.buffer_rgba()))
         sent.clear()
     ui.controls["tau"].value = 0.3  # outside a mouse message: a frame with no ack
     (content, _), = sent

@@ -2,9 +2,13 @@
 //
 // The kernel draws the figure with matplotlib's Agg and sends each frame as runs of
 // equal RGBA pixels (a frame is mostly flat colour: ~25 000 runs for 416 000 pixels;
-// under a millisecond to encode in the kernel or to decode here, where a PNG costs
-// tens): a frame is decoded, put on an offscreen canvas and drawn onto the image
-// canvas. A transparent canvas on
+// about a millisecond to encode in the kernel or to decode here, where a PNG costs
+// tens). After the first, a frame is a delta: runs of pixels unchanged since the frame
+// it names ("base") are skipped. The view keeps the image it shows (`shown`), writes
+// the runs into it, puts the rows that changed on an offscreen canvas and draws them
+// onto the image canvas. A delta for another frame than the one shown (a view that
+// joined late) is not applied: the view asks for the whole image ("resync").
+// A transparent canvas on
 // top takes the mouse. The kernel answers each mouse message with an "ack" (a bare
 // message, or a flag on the last frame it drew); a move while IN_FLIGHT messages wait
 // for theirs is held (only the latest position is kept) and sent at the next ack, so a
@@ -46,7 +50,12 @@ function render({ model, el }) {
   const offscreen = document.createElement("canvas");
   const offContext = offscreen.getContext("2d");
 
-  const show = (pixels, width, height) => {
+  // The image shown: its frame number, size and pixels (one uint32 per RGBA pixel).
+  let shown = null;
+  let resyncAsked = -Infinity; // performance.now() of the last "resync" sent
+  const SKIP = 0x80000000; // a run length with this bit set: keep that many pixels
+  const show = (rowFrom, rowTo) => {
+    const { width, height } = shown;
     if (offscreen.width !== width || offscreen.height !== height) {
       offscreen.width = width;
       offscreen.height = height;
@@ -55,30 +64,69 @@ function render({ model, el }) {
       image.width = width;
       image.height = height;
     }
-    offContext.putImageData(new ImageData(pixels, width, height), 0, 0);
-    context.drawImage(offscreen, 0, 0);
+    const rows = rowTo - rowFrom;
+    offContext.putImageData(shown.image, 0, 0, 0, rowFrom, width, rows);
+    context.drawImage(offscreen, 0, rowFrom, width, rows, 0, rowFrom, width, rows);
   };
+  const u32 = (b) => (b.byteOffset % 4 === 0
+    ? new Uint32Array(b.buffer, b.byteOffset, b.byteLength / 4)
+    : new Uint32Array(b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength)));
   // A frame is run-length encoded over whole pixels: buffers[0] holds the RGBA of each
-  // run, buffers[1] its length (uint32, little-endian). Decoding is synchronous (no
-  // stream to wait for), so frames are shown in the order they came.
+  // run that sets pixels, buffers[1] the length of every run (uint32, little-endian;
+  // SKIP set: pixels kept). Decoding is synchronous (no stream to wait for), so frames
+  // are shown in the order they came.
+  const decode = (msg, buffers) => {
+    const { width, height, seq, base } = msg;
+    const whole = base === null || base === undefined;
+    if (!whole && (shown === null || shown.seq !== base || shown.width !== width || shown.height !== height)) {
+      const now = performance.now();
+      if (now - resyncAsked > ACK_TIMEOUT_MS) {
+        resyncAsked = now;
+        model.send({ type: "resync" });
+      }
+      return;
+    }
+    if (shown === null || shown.width !== width || shown.height !== height) {
+      const pixels = new Uint32Array(width * height);
+      shown = { seq: 0, width, height, pixels,
+        image: new ImageData(new Uint8ClampedArray(pixels.buffer), width, height) };
+    }
+    const values = u32(buffers[0]);
+    const lengths = u32(buffers[1]);
+    const out = shown.pixels;
+    let at = 0;
+    let v = 0;
+    let first = -1;
+    let last = -1;
+    for (let i = 0; i < lengths.length; i++) {
+      const n = lengths[i];
+      if (n >= SKIP) {
+        at += n - SKIP;
+        continue;
+      }
+      if (first < 0) first = at;
+      const value = values[v++];
+      if (n < 16) {
+        for (let k = at; k < at + n; k++) out[k] = value;
+      } else {
+        out.fill(value, at, at + n);
+      }
+      at += n;
+      last = at;
+    }
+    if (at !== out.length || v !== values.length) {
+      console.error(`lecture_splines figure: a frame of ${at} pixels for ${width}x${height}`);
+      shown = null; // its pixels are undefined now: the next delta asks for the whole image
+      return;
+    }
+    shown.seq = seq;
+    resyncAsked = -Infinity;
+    if (whole) show(0, height);
+    else if (first >= 0) show(Math.floor(first / width), Math.floor((last - 1) / width) + 1);
+  };
   const onMessage = (msg, buffers) => {
     if (msg.type === "frame") {
-      const { width, height } = msg;
-      const values = new Uint32Array(buffers[0].buffer.slice(buffers[0].byteOffset, buffers[0].byteOffset + buffers[0].byteLength));
-      const lengths = new Uint32Array(buffers[1].buffer.slice(buffers[1].byteOffset, buffers[1].byteOffset + buffers[1].byteLength));
-      const out = new Uint32Array(width * height);
-      let at = 0;
-      for (let i = 0; i < values.length; i++) {
-        const n = lengths[i];
-        if (n === 1) out[at] = values[i];
-        else out.fill(values[i], at, at + n);
-        at += n;
-      }
-      if (at !== out.length) {
-        console.error(`lecture_splines figure: a frame of ${at} pixels for ${width}x${height}`);
-        return;
-      }
-      show(new Uint8ClampedArray(out.buffer), width, height);
+      decode(msg, buffers);
       if (msg.ack) acknowledged();
     } else if (msg.type === "ack") {
       acknowledged();

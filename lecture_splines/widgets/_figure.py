@@ -8,6 +8,14 @@ kernel nor, in the browser, a PNG decoding and a PNG encoding of the previous fr
 equal pixels (:func:`run_lengths`, under 1 ms) and are put on the canvas at once. That is most of the time from a slider
 key or a mouse release to the new image (``make bench``, browser rows).
 
+A frame after the first says only what changed since the frame before it (*delta
+frames*): the pixels equal to the previous frame's become "skip" runs, so a drag in
+06 (a few curves moving) sends ~25 KB instead of ~170 KB at 150 % zoom, and the
+browser rewrites only those pixels. Each frame is numbered (``seq``); a delta names
+the frame it applies to (``base``). A view that does not hold that frame (one that
+joined late, or missed a frame) applies nothing and asks for the whole image
+(``resync``), which every view then gets.
+
 The browser sends mouse events in CSS pixels from the top-left; they become
 matplotlib's ``button_press_event`` / ``motion_notify_event`` /
 ``button_release_event`` in display pixels, so the editors connect to them with
@@ -70,6 +78,8 @@ def _view_class():
             kind = content.get("type")
             if kind == "ready":
                 self._canvas._front_end_ready(content.get("ratio"))
+            elif kind == "resync":  # a view without the frame a delta applies to
+                self._canvas._resync()
             elif kind == "mouse":
                 canvas = self._canvas
                 canvas._held = False  # frames this message draws are held: only the last is sent
@@ -94,9 +104,16 @@ def _view_class():
     return FigureView
 
 
-def run_lengths(pixels) -> tuple[bytes, bytes]:
+_SKIP = np.uint32(1 << 31)  # a run length with this bit set: keep that many pixels as they are
+
+
+def run_lengths(pixels, previous=None) -> tuple[bytes, bytes]:
     """An RGBA image (h, w, 4) as runs of equal pixels: (the RGBA bytes of each run, the
     lengths as little-endian uint32), in row-major order; _figure.js decodes it.
+
+    With ``previous`` (the image the browser shows, the same shape) the pixels equal to
+    its pixels are not sent: they form *skip* runs, whose length has the bit 2**31 set
+    and which take no value (a delta frame). Without it every pixel is sent.
 
     New bytes, not views: the kernel sends messages from another thread, and the next
     frame is drawn into the same buffer.
@@ -105,12 +122,31 @@ def run_lengths(pixels) -> tuple[bytes, bytes]:
     >>> values, lengths = run_lengths(px)
     >>> np.frombuffer(lengths, "<u4").tolist(), len(values)
     ([5, 1], 8)
+    >>> new = px.copy(); new[0, 1] = 7  # one pixel changed: skip 1, one run of 1, skip 4
+    >>> values, lengths = run_lengths(new, previous=px)
+    >>> [(n & 0x7FFFFFFF, "skip" if n >> 31 else "set") for n in np.frombuffer(lengths, "<u4").tolist()]
+    [(1, 'skip'), (1, 'set'), (4, 'skip')]
+    >>> np.frombuffer(values, np.uint8).tolist()
+    [7, 7, 7, 7]
     """
     flat = np.ascontiguousarray(pixels).view(np.uint32).reshape(-1)
-    starts = np.flatnonzero(flat[1:] != flat[:-1]) + 1
-    starts = np.concatenate(([0], starts))
+    if previous is None:
+        starts = np.flatnonzero(flat[1:] != flat[:-1]) + 1
+        starts = np.concatenate(([0], starts))
+        lengths = np.diff(np.append(starts, flat.size)).astype("<u4")
+        return flat[starts].tobytes(), lengths.tobytes()
+    old = np.ascontiguousarray(previous).view(np.uint32).reshape(-1)
+    if old.shape != flat.shape:
+        raise ValueError(f"previous: shape {np.shape(previous)}, not the image's {np.shape(pixels)}")
+    changed = flat != old
+    # a run starts where "changed" flips, or inside a changed stretch where the value changes
+    boundary = changed[1:] != changed[:-1]
+    boundary |= changed[1:] & (flat[1:] != flat[:-1])
+    starts = np.concatenate(([0], np.flatnonzero(boundary) + 1))
     lengths = np.diff(np.append(starts, flat.size)).astype("<u4")
-    return flat[starts].tobytes(), lengths.tobytes()
+    sets = changed[starts]
+    lengths[~sets] |= _SKIP
+    return flat[starts[sets]].tobytes(), lengths.tobytes()
 
 
 def png_bytes(canvas) -> bytes:
@@ -139,6 +175,8 @@ class FrameCanvas(FigureCanvasAgg):
         self.on_ratio = None
         self._live = False
         self._held = None  # while a mouse message is handled: False, True once it drew
+        self._seq = 0  # the number of the last frame sent
+        self._shown = None  # its pixels (RGBA), what the views hold; None: the next frame is whole
 
     # -- frames
     def draw(self):
@@ -156,12 +194,23 @@ class FrameCanvas(FigureCanvasAgg):
             return
         pixels = np.asarray(self.buffer_rgba())
         height, width = pixels.shape[:2]
-        message = {"type": "frame", "width": width, "height": height, **({"ack": True} if ack else {})}
-        self.view.send(message, list(run_lengths(pixels)))
+        previous = self._shown if self._shown is not None and self._shown.shape == pixels.shape else None
+        buffers = list(run_lengths(pixels, previous))
+        message = {"type": "frame", "width": width, "height": height, "seq": self._seq + 1,
+                   "base": None if previous is None else self._seq, **({"ack": True} if ack else {})}
+        self._seq += 1
+        self._shown = pixels.copy()
+        self.view.send(message, buffers)
+
+    def _resync(self):
+        """A view asked for the whole image: the next frame (sent now) is not a delta."""
+        self._shown = None
+        self._send_frame()
 
     # -- messages from the browser
     def _front_end_ready(self, ratio):
         self._live = True
+        self._shown = None  # a new view holds no image yet: the next frame is whole
         try:
             ratio = float(ratio)
         except (TypeError, ValueError):
