@@ -25,10 +25,9 @@ from test_notebooks_in_browser import _assert_browser_shows_kernel_figure, _drag
 
 pytestmark = pytest.mark.browser
 
-# (and the Polish deck of 02: longer words, the same slides)
-# (and 06, whose two demos are on two slides: the deck is stepped to each in turn)
-DECKS = ("02_catmull_rom.ipynb", "03_bspline_global_interpolation.ipynb", "pl/02_catmull_rom.ipynb",
-         "06_beyond_the_lecture.ipynb")
+# Every deck with a demo (lab.DEMOS), and the Polish deck of 02 (longer words, the same
+# slides); 06's two demos are on two slides: the deck is stepped to each in turn.
+DECKS = (*lab.DEMOS, "pl/02_catmull_rom.ipynb")
 SCREENS = {  # name -> (CSS viewport, device pixels per CSS pixel)
     "1280x720": ({"width": 1280, "height": 720}, 1),
     "1920x1080": ({"width": 1280, "height": 720}, 1.5),
