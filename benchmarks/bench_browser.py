@@ -16,10 +16,12 @@ its pixel hash; the latency ends at the first frame equal to the settled image).
 browser paints that canvas on its next frame (<= 16 ms later), not included.
 After each action the settled canvas is compared with the kernel's figure (as in the
 tests); actions that end with a different canvas (lost frames) are counted (target: none).
-The notebook view is measured, not the deck (the same canvas in a bigger page), with the
-lecture room's settings (``lab.LECTURE_ROOM_SETTINGS``: JupyterLab's default windowing,
-which skips the layout and paint of cells off screen; the browser tests lay out every
-cell, which costs each frame of this page ~10 ms more in layout, paint and layerizing).
+Each demo is measured twice on the same page after one Run All: in the notebook view (a
+student's), then presented (the lecturer's): the deck started at its first slide and
+stepped on to the demo's slide ("deck" rows). Both with the lecture room's settings
+(``lab.LECTURE_ROOM_SETTINGS``: JupyterLab's default windowing, which skips the layout
+and paint of cells off screen; the browser tests lay out every cell, which costs each
+frame of this page ~10 ms more in layout, paint and layerizing).
 """
 from __future__ import annotations
 
@@ -204,20 +206,35 @@ def bench_notebook(browser, server: lab.LabServer, name: str, n: int = N_ACTIONS
             return
         demos = lab.DEMOS[name]
         for index, variable in enumerate(demos):
-            where = stem if len(demos) == 1 else f"{stem} {variable}"
             nb.select_demo(index, variable)
             nb.wait_ui()
-            sliders = nb.slider_names()
-            if sliders:
-                stats = key_latencies(nb, sliders[0], n)
-                yield stats.line(f"{where}: slider {sliders[0]} key -> new image", KEY_TARGET_MS)
-            else:
-                yield f"{where}: no .ls-slider-* slider"
-            yield drag_latencies(nb, n).line(f"{where}: drag release -> new image", DRAG_TARGET_MS)
-            yield f"{where + ': images while dragging':<62s} {paced_drag_fps(nb)}"
+            yield from demo_rows(nb, stem if len(demos) == 1 else f"{stem} {variable}", n)
+        # The same demos presented: the deck started at its first slide and stepped on
+        # to each demo's slide, as in the lecture.
+        deck = lab.Deck(nb).start()
+        try:
+            for index, variable in enumerate(demos):
+                nb.select_demo(index, variable, scroll=False)
+                deck.step_to_demo()
+                nb.wait_ui()
+                yield from demo_rows(nb, f"{stem} deck" + ("" if len(demos) == 1 else f" {variable}"), n)
+        finally:
+            deck.stop()
     finally:
         page.context.close()
         server.shutdown_kernels()
+
+
+def demo_rows(nb: lab.Notebook, where: str, n: int):
+    """The three rows of the selected demo: slider key, drag release, paced drag."""
+    sliders = nb.slider_names()
+    if sliders:
+        stats = key_latencies(nb, sliders[0], n)
+        yield stats.line(f"{where}: slider {sliders[0]} key -> new image", KEY_TARGET_MS)
+    else:
+        yield f"{where}: no .ls-slider-* slider"
+    yield drag_latencies(nb, n).line(f"{where}: drag release -> new image", DRAG_TARGET_MS)
+    yield f"{where + ': images while dragging':<62s} {paced_drag_fps(nb)}"
 
 
 def run(notebooks=None):
