@@ -162,7 +162,8 @@ def test_a_new_device_pixel_ratio_sends_a_whole_frame(monkeypatch):
 # kernel's messages in, its own messages out), canvases that hold their pixels
 # (putImageData and drawImage copy the rectangles they are given, as a browser's do)
 # and ImageData. The harness reads frames as JSON lines (buffers in base64, some put at
-# an odd byte offset, as a websocket message's buffers can be) and prints, after each,
+# an odd byte offset, as a websocket message's buffers can be; or "lose": the canvases
+# dropped and restored, as a browser may) and prints, after each,
 # the image canvas's pixels (base64) and the messages the view sent.
 
 _HARNESS = r"""
@@ -171,8 +172,9 @@ const [moduleUrl, framesPath] = process.argv.slice(2);
 globalThis.ImageData = class { constructor(data, width, height) { Object.assign(this, { data, width, height }); } };
 const canvases = [];
 const element = (tag) => {
-  const e = { tag, style: {}, className: "", children: [], append(...c) { this.children.push(...c); },
-    addEventListener() {}, setPointerCapture() {}, getBoundingClientRect() { return { left: 0, top: 0, width: 1, height: 1 }; } };
+  const e = { tag, style: {}, className: "", children: [], listeners: {}, append(...c) { this.children.push(...c); },
+    addEventListener(type, f) { (this.listeners[type] ||= []).push(f); }, setPointerCapture() {},
+    getBoundingClientRect() { return { left: 0, top: 0, width: 1, height: 1 }; } };
   if (tag === "canvas") {
     let w = 0, h = 0;
     const resize = () => { e.pixels = new Uint32Array(w * h); };
@@ -205,7 +207,13 @@ const model = { get: (key) => (key === "_size" ? lines[0].size : undefined), on:
   off() {}, send: (m) => said.push(m) };
 widget.render({ model, el: element("div") });
 const image = canvases[0];
-for (const { msg, buffers, offset } of lines.slice(1)) {
+for (const { msg, buffers, offset, lose } of lines.slice(1)) {
+  if (lose) {  // the browser drops both canvases' pixels, then gives the contexts back
+    for (const c of canvases) { c.pixels.fill(0); for (const f of c.listeners.contextrestored || []) f(); }
+    console.log(JSON.stringify({ pixels: Buffer.from(image.pixels.buffer).toString("base64"),
+      width: image.width, height: image.height, said: [] }));
+    continue;
+  }
   const views = buffers.map((b64) => {
     const bytes = Buffer.from(b64, "base64");
     const raw = new Uint8Array(bytes.length + offset);
@@ -251,6 +259,8 @@ def test_figure_js_shows_the_kernels_image_after_every_frame(monkeypatch, tmp_pa
     x, y = pixel(ui, ui.points[1])
     _drag_messages(ui, x, y, HEIGHT_PX)
     keep()
+    lines.append({"lose": True})  # the canvases lost (a background tab): the image shown is drawn again
+    expected.append(expected[-1])
     ui.controls["tau"].value = 0.2  # the same value: no frame
     ui.update()  # a frame equal to the one before: nothing to draw, nothing wrong
     keep()

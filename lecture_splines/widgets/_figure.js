@@ -68,6 +68,13 @@ function render({ model, el }) {
     offContext.putImageData(shown.image, 0, 0, 0, rowFrom, width, rows);
     context.drawImage(offscreen, 0, rowFrom, width, rows, 0, rowFrom, width, rows);
   };
+  // A canvas the browser dropped (its 2D context lost, e.g. in a background tab) comes
+  // back blank: draw the whole image shown again (a delta would redraw only its rows).
+  for (const c of [image, offscreen]) {
+    c.addEventListener("contextrestored", () => {
+      if (shown !== null) show(0, shown.height);
+    });
+  }
   const u32 = (b) => (b.byteOffset % 4 === 0
     ? new Uint32Array(b.buffer, b.byteOffset, b.byteLength / 4)
     : new Uint32Array(b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength)));
