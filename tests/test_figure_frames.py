@@ -23,6 +23,7 @@ from hypothesis import strategies as st
 
 from lecture_splines.widgets import catmull_rom_ui, interactive_available, natural_spline_ui
 from lecture_splines.widgets._figure import run_lengths
+from test_widgets import HEIGHT_PX, FrameDecoder, browser_says, pixel, sent_messages
 
 SKIP = 1 << 31
 FIGURE_JS = Path(__file__).resolve().parents[1] / "lecture_splines" / "widgets" / "_figure.js"
@@ -86,32 +87,20 @@ def test_run_lengths_needs_the_previous_image_of_the_same_shape():
         run_lengths(np.zeros((2, 3, 4), np.uint8), previous=np.zeros((2, 2, 4), np.uint8))
 
 
-def _frames(ui, monkeypatch):
-    sent = []
-    monkeypatch.setattr(ui.canvas.view, "send", lambda content, buffers=None: sent.append((content, buffers)))
-    return sent
-
-
-def _say(ui, content):
-    ui.canvas.view._handle_message(ui.canvas.view, content, [])
-
-
 def _size(buffers):
     return sum(len(b) for b in buffers)
 
 
 def _drag_messages(ui, x, y, height):
     for name, dx in (("press", 0), ("move", 6), ("move", 12), ("release", 18)):
-        _say(ui, {"type": "mouse", "name": name, "x": x + dx, "y": height - y, "button": 1})
+        browser_says(ui, {"type": "mouse", "name": name, "x": x + dx, "y": height - y, "button": 1})
 
 
 @pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
 def test_a_drag_sends_small_deltas_and_a_late_view_gets_the_whole_image(monkeypatch):
-    from test_widgets import HEIGHT_PX, FrameDecoder, pixel
-
     ui = catmull_rom_ui()
-    sent = _frames(ui, monkeypatch)
-    _say(ui, {"type": "ready", "ratio": 1})
+    sent = sent_messages(ui, monkeypatch)
+    browser_says(ui, {"type": "ready", "ratio": 1})
     view = FrameDecoder()
     (whole, buffers), = sent
     assert whole["base"] is None
@@ -135,13 +124,13 @@ def test_a_drag_sends_small_deltas_and_a_late_view_gets_the_whole_image(monkeypa
     assert late(content, buffers) is None and late.asked == [{"type": "resync"}]  # nothing to apply it to
     view(content, buffers)
     sent.clear()
-    _say(ui, late.asked[0])
+    browser_says(ui, late.asked[0])
     (content, buffers), = sent
     assert content["base"] is None  # the whole image, which every view gets
     for v in (late, view):
         np.testing.assert_array_equal(v(content, buffers), np.asarray(ui.canvas.buffer_rgba()))
     sent.clear()
-    _say(ui, {"type": "ready", "ratio": 1})  # a new view: a whole frame again
+    browser_says(ui, {"type": "ready", "ratio": 1})  # a new view: a whole frame again
     (content, _), = sent
     assert content["base"] is None
 
@@ -149,9 +138,9 @@ def test_a_drag_sends_small_deltas_and_a_late_view_gets_the_whole_image(monkeypa
 @pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
 def test_a_new_device_pixel_ratio_sends_a_whole_frame(monkeypatch):
     ui = natural_spline_ui()
-    sent = _frames(ui, monkeypatch)
-    _say(ui, {"type": "ready", "ratio": 1})
-    _say(ui, {"type": "ready", "ratio": 1.5})  # the page zoomed: a bigger image
+    sent = sent_messages(ui, monkeypatch)
+    browser_says(ui, {"type": "ready", "ratio": 1})
+    browser_says(ui, {"type": "ready", "ratio": 1.5})  # the page zoomed: a bigger image
     (_, _), (content, buffers) = [(c, b) for c, b in sent if c["type"] == "frame"][-2:]
     assert content["base"] is None and content["width"] == round(1.5 * ui.canvas.view._size[0])
 
@@ -230,8 +219,6 @@ for (const { msg, buffers, offset, lose } of lines.slice(1)) {
 
 @pytest.mark.skipif(not interactive_available(), reason="needs anywidget")
 def test_figure_js_shows_the_kernels_image_after_every_frame(monkeypatch, tmp_path):
-    from test_widgets import HEIGHT_PX, pixel
-
     if shutil.which("node") is None:  # .ci/run installs it; elsewhere the test is optional
         if os.environ.get("CI"):
             pytest.fail("CI: Node.js (node) is missing, so _figure.js is not tested", pytrace=False)
@@ -252,7 +239,7 @@ def test_figure_js_shows_the_kernels_image_after_every_frame(monkeypatch, tmp_pa
         sent.clear()
 
     lines = [{"size": ui.canvas.view._size}]
-    _say(ui, {"type": "ready", "ratio": 1})
+    browser_says(ui, {"type": "ready", "ratio": 1})
     keep()
     ui.controls["tau"].value = 0.2  # a slider step: a delta over most of the axes
     keep(offset=1)  # buffers at an odd byte offset: the decoder copies them
@@ -270,7 +257,7 @@ def test_figure_js_shows_the_kernels_image_after_every_frame(monkeypatch, tmp_pa
     ui.controls["tau"].value = 0.7
     keep()
     expected.pop()
-    _say(ui, {"type": "resync"})
+    browser_says(ui, {"type": "resync"})
     keep()
     assert skipped[0]["base"] is not None
 
