@@ -10,7 +10,7 @@ key or a mouse release to the new image (``make bench``, browser rows).
 
 A frame after the first says only what changed since the frame before it (*delta
 frames*): the pixels equal to the previous frame's become "skip" runs, so a drag in
-06 (a few curves moving) sends ~25 KB instead of ~170 KB at 150 % zoom, and the
+06 (a few curves moving) sends 25-40 KB instead of ~170 KB at 150 % zoom, and the
 browser rewrites only those pixels. Each frame is numbered (``seq``); a delta names
 the frame it applies to (``base``). A view that does not hold that frame (one that
 joined late, or missed a frame) applies nothing and asks for the whole image
