@@ -11,10 +11,13 @@ both); the ratio is min(ours) / min(minimal).
 ``python -m benchmarks notebooks`` (all) or
 ``python -m benchmarks.bench_notebooks 06`` (notebooks whose name contains 06);
 ``python -m benchmarks.bench_notebooks --cells 06`` prints where the time goes (the
-slowest cells of one run). Set ``BENCH_NOTEBOOK_REPEAT`` for more than 3 runs each.
+slowest cells of one run), ``--gc 06`` every full garbage collection of one run (the cell it
+fell in, its time, the objects it freed; ``--gc minimal`` for the minimal notebook). Set
+``BENCH_NOTEBOOK_REPEAT`` for more than 3 runs each.
 """
 from __future__ import annotations
 
+import ast
 import os
 import subprocess
 import sys
@@ -88,6 +91,46 @@ def profile(name: str, top: int = int(os.environ.get("BENCH_TOP_CELLS", "8"))):
         yield f"  cell {i:3d} {seconds:6.2f} s  {first}"
 
 
+# Put first in the notebook: records each generation-2 (full) collection in the kernel.
+_GC_PROBE = """\
+import gc as _gc, time as _time
+_ls_full = []; _ls_cell = [-1]; _ls_t0 = [0.0]
+def _ls_gc(phase, info):
+    if info["generation"] == 2:
+        if phase == "start":
+            _ls_t0[0] = _time.perf_counter()
+        else:
+            _ls_full.append((_ls_cell[0], _time.perf_counter() - _ls_t0[0], info["collected"]))
+_gc.callbacks.append(_ls_gc)
+get_ipython().events.register("pre_run_cell", lambda info: _ls_cell.__setitem__(0, _ls_cell[0] + 1))
+"""
+
+
+def gc_profile(name: str):
+    """Every full garbage collection of one Run All of the notebook whose name contains
+    ``name`` (or of the minimal notebook): the code cell it fell in, its time, what it freed."""
+    with tempfile.TemporaryDirectory() as tmp:
+        if name == "minimal":
+            path = minimal_notebook(Path(tmp))
+        else:
+            (path,) = [NOTEBOOKS / n for n in TOPICS if name in n]
+        nb = nbformat.read(path, as_version=4)
+        code = [i for i, c in enumerate(nb.cells) if c.cell_type == "code"]
+        nb.cells.insert(0, nbformat.v4.new_code_cell(_GC_PROBE))
+        nb.cells.append(nbformat.v4.new_code_cell(
+            "_gc.callbacks.remove(_ls_gc); print(repr(_ls_full), len(_gc.get_objects()))"))
+        NotebookClient(nb, kernel_name="python3", timeout=600, store_widget_state=False,
+                       resources={"metadata": {"path": str(path.parent)}}).execute(stderr=subprocess.DEVNULL)
+        text = "".join(o.get("text", "") for o in nb.cells[-1].outputs)
+        full, _, objects = text.strip().rpartition(" ")
+        rows = ast.literal_eval(full)
+        yield (f"{path.name}: {len(rows)} full collections, {sum(r[1] for r in rows):.2f} s; "
+               f"{int(objects)} objects tracked at the end")
+        for k, seconds, freed in rows:
+            where = f"cell {code[k]:3d}" if 0 <= k < len(code) else "after the last cell"
+            yield f"  {where}  {seconds * 1e3:6.0f} ms  freed {freed} objects"
+
+
 def run(names=None, repeat: int | None = None):
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("PYTHONHASHSEED", "0")
@@ -108,6 +151,11 @@ def run(names=None, repeat: int | None = None):
 
 if __name__ == "__main__":
     args = sys.argv[1:]
-    lines = profile(args[1]) if args[:1] == ["--cells"] else run(args)
+    if args[:1] == ["--cells"]:
+        lines = profile(args[1])
+    elif args[:1] == ["--gc"]:
+        lines = gc_profile(args[1])
+    else:
+        lines = run(args)
     for line in lines:
         print(line, flush=True)
