@@ -54,20 +54,30 @@ def minimal_notebook(directory: Path) -> Path:
     return path
 
 
+def _execute(nb, directory: Path, timeout: int = 600, record_timing: bool = False) -> float:
+    """Seconds for a fresh kernel to start and run every cell of ``nb`` (in place) in ``directory``."""
+    client = NotebookClient(
+        nb, kernel_name="python3", timeout=timeout, store_widget_state=False,
+        resources={"metadata": {"path": str(directory)}}, record_timing=record_timing,
+    )
+    t0 = time.perf_counter()
+    client.execute(stderr=subprocess.DEVNULL)  # no kernel start-up warnings
+    return time.perf_counter() - t0
+
+
+def _topic(name: str) -> Path:
+    """The topic notebook whose name contains ``name``."""
+    (path,) = [NOTEBOOKS / n for n in TOPICS if name in n]
+    return path
+
+
 def run_notebook(path: Path, timeout: int = 600, cells: list | None = None) -> float:
     """Seconds for a fresh kernel to start and run every cell of ``path``.
 
     With ``cells`` (a list), append (seconds, cell index, first source line) per code cell.
     """
     nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(
-        nb, kernel_name="python3", timeout=timeout, store_widget_state=False,
-        resources={"metadata": {"path": str(path.parent)}},
-        record_timing=cells is not None,
-    )
-    t0 = time.perf_counter()
-    client.execute(stderr=subprocess.DEVNULL)  # no kernel start-up warnings
-    total = time.perf_counter() - t0
+    total = _execute(nb, path.parent, timeout, record_timing=cells is not None)
     if cells is not None:
         from datetime import datetime
 
@@ -83,7 +93,7 @@ def run_notebook(path: Path, timeout: int = 600, cells: list | None = None) -> f
 
 def profile(name: str, top: int = int(os.environ.get("BENCH_TOP_CELLS", "8"))):
     """The slowest code cells of one Run All of the notebook whose name contains ``name``."""
-    (path,) = [NOTEBOOKS / n for n in TOPICS if name in n]
+    path = _topic(name)
     cells: list = []
     total = run_notebook(path, cells=cells)
     yield f"{path.name}: {total:.2f} s in all (kernel start included), {sum(c[0] for c in cells):.2f} s in cells"
@@ -110,17 +120,13 @@ def gc_profile(name: str):
     """Every full garbage collection of one Run All of the notebook whose name contains
     ``name`` (or of the minimal notebook): the code cell it fell in, its time, what it freed."""
     with tempfile.TemporaryDirectory() as tmp:
-        if name == "minimal":
-            path = minimal_notebook(Path(tmp))
-        else:
-            (path,) = [NOTEBOOKS / n for n in TOPICS if name in n]
+        path = minimal_notebook(Path(tmp)) if name == "minimal" else _topic(name)
         nb = nbformat.read(path, as_version=4)
         code = [i for i, c in enumerate(nb.cells) if c.cell_type == "code"]
         nb.cells.insert(0, nbformat.v4.new_code_cell(_GC_PROBE))
         nb.cells.append(nbformat.v4.new_code_cell(
             "_gc.callbacks.remove(_ls_gc); print(repr(_ls_full), len(_gc.get_objects()))"))
-        NotebookClient(nb, kernel_name="python3", timeout=600, store_widget_state=False,
-                       resources={"metadata": {"path": str(path.parent)}}).execute(stderr=subprocess.DEVNULL)
+        _execute(nb, path.parent)
         text = "".join(o.get("text", "") for o in nb.cells[-1].outputs)
         full, _, objects = text.strip().rpartition(" ")
         rows = ast.literal_eval(full)
