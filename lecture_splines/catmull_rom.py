@@ -90,9 +90,9 @@ def _knot_intervals(points: np.ndarray, alpha: float, closed: bool) -> np.ndarra
             zi = np.floor(z)
             delta = np.ldexp(m**alpha * np.exp2(z - zi), zi.astype(int))
             delta[d == 0] = 0.0
-    bad = np.flatnonzero(~(delta > 0) | ~np.isfinite(delta))
-    if bad.size:
-        j = int(bad[0])
+    # (min > 0 and max < inf fail for NaN too: both reductions propagate it)
+    if not (delta.min() > 0 and delta.max() < np.inf):
+        j = int(np.flatnonzero(~(delta > 0) | ~np.isfinite(delta))[0])
         k = (j + 1) % len(points)
         if (points[j] == points[k]).all():
             raise ValueError(
@@ -195,6 +195,7 @@ def _readonly(arr: np.ndarray) -> np.ndarray:
 _GROWTH = 1e9
 # With alpha > 0 the culprit is tau beyond this, else the intervals.
 _TAU_MAX = 1e6
+_EPS, _TINY = float(np.finfo(float).eps), float(np.finfo(float).tiny)
 
 
 def _checked_table(coefficients, tangents, ext, e, shifts, culprit):
@@ -208,10 +209,10 @@ def _checked_table(coefficients, tangents, ext, e, shifts, culprit):
     """
     with np.errstate(over="ignore", invalid="ignore"):
         # (never below the rounding level of the coordinates themselves)
-        extent = max(float(np.max(np.max(ext, axis=0) - np.min(ext, axis=0))),
-                     np.finfo(float).eps * float(np.max(np.abs(ext))), np.finfo(float).tiny)
+        extent = max(float((ext.max(axis=0) - ext.min(axis=0)).max()),
+                     _EPS * float(np.abs(ext).max()), _TINY)
         growth = np.abs(coefficients[:, 1:]).sum(axis=1)
-        ok = np.isfinite(growth).all() and all(np.isfinite(t).all() for t in tangents)
+        ok = bool(np.isfinite(growth).all()) and all(np.isfinite(t).all() for t in tangents)
     if not ok or growth.max(initial=0.0) > _GROWTH * extent:
         ratio = growth.max() / extent if ok else np.inf
         raise ValueError(
@@ -347,7 +348,7 @@ class CatmullRom:
 
         # Built from the points divided by 2^e ~ max |p| (exact), then scaled back:
         # nothing overflows unless the curve itself does, whatever the units.
-        self._e = exponent(float(np.max(np.abs(points))))
+        self._e = exponent(float(np.abs(points).max()))
         ext = _extended_points(np.ldexp(points, -self._e), self.ends)
         n_seg = len(points) if self.ends == "closed" else len(points) - 1
         # windows[j] = (p_{j-1}, p_j, p_{j+1}, p_{j+2}): the four points of segment j.
@@ -396,7 +397,8 @@ class CatmullRom:
                 self.tau, ext[:count], ext[1 : count + 1], ext[2 : count + 2],
                 ext_delta[:count, None], ext_delta[1 : count + 1, None],
             )
-            tangents = np.broadcast_to(tangents, self.points.shape)
+            if tangents.shape != self.points.shape:
+                tangents = np.broadcast_to(tangents, self.points.shape)
         if abs(self.tau) > _TAU_MAX:
             culprit = f"tau: |tau| = {abs(self.tau):g} is too large"
         else:
@@ -408,15 +410,16 @@ class CatmullRom:
         if not np.isfinite(M).all():
             raise ValueError(f"{culprit} (the basis matrices overflow)")
         self.basis_matrix = _readonly(M)
-        grid = np.concatenate([[0.0], np.cumsum(delta)])
+        grid = np.empty(len(delta) + 1)
+        grid[0] = 0.0
+        np.cumsum(delta, out=grid[1:])
         if not np.isfinite(grid[-1]):
             raise ValueError(
                 f"points: the knots (cumulative |p_(j+1) - p_j|^alpha) overflow for "
                 f"alpha = {self.alpha:g}"
             )
-        close = np.flatnonzero(~(grid[1:] > grid[:-1]))
-        if close.size:
-            j = int(close[0])
+        if not (grid[1:] > grid[:-1]).all():
+            j = int(np.flatnonzero(~(grid[1:] > grid[:-1]))[0])
             k = (j + 1) % count
             raise ValueError(
                 f"points[{k}] is too close to points[{j}] for alpha = {self.alpha:g}: their "
