@@ -13,7 +13,9 @@ both); the ratio is min(ours) / min(minimal).
 ``python -m benchmarks.bench_notebooks --cells 06`` prints where the time goes (the
 slowest cells of one run), ``--gc 06`` every full garbage collection of one run (the cell it
 fell in, its time, the objects it freed; ``--gc minimal`` for the minimal notebook). Set
-``BENCH_NOTEBOOK_REPEAT`` for more than 3 runs each.
+``BENCH_NOTEBOOK_REPEAT`` for more than 3 runs each. Each row also gives the range of
+the run-by-run ratios (each run of ours over the minimal run after it): rows whose
+range spans 2x pass or miss with the machine's drift.
 """
 from __future__ import annotations
 
@@ -151,8 +153,12 @@ def run(names=None, repeat: int | None = None):
                 ours.append(run_notebook(NOTEBOOKS / name))
                 peer.append(run_notebook(minimal))
             ratio = min(ours) / min(peer)
+            # Each run of ours over the minimal run right after it: how far the machine's
+            # drift moves the ratio (the verdict is on min / min).
+            pairs = sorted(a / b for a, b in zip(ours, peer))
             yield (f"Run All {name:<40s} ours {min(ours):6.2f} s  minimal {min(peer):6.2f} s  "
-                   f"ratio {ratio:5.2f}x  target <= {TARGET:g}x  {'ok' if ratio <= TARGET else 'MISSED'}")
+                   f"ratio {ratio:5.2f}x  target <= {TARGET:g}x  {'ok' if ratio <= TARGET else 'MISSED'}"
+                   f"  (run by run {pairs[0]:.2f}-{pairs[-1]:.2f}x)")
 
 
 if __name__ == "__main__":
