@@ -157,8 +157,8 @@ def run(names=None, repeat: int | None = None):
             # drift moves the ratio (the verdict is on min / min).
             pairs = sorted(a / b for a, b in zip(ours, peer))
             yield (f"Run All {name:<40s} ours {min(ours):6.2f} s  minimal {min(peer):6.2f} s  "
-                   f"ratio {ratio:5.2f}x  target <= {TARGET:g}x  {'ok' if ratio <= TARGET else 'MISSED'}"
-                   f"  (run by run {pairs[0]:.2f}-{pairs[-1]:.2f}x)")
+                   f"ratio {ratio:6.3f}x  target <= {TARGET:g}x  {'ok' if ratio <= TARGET else 'MISSED'}"
+                   f"  (run by run {pairs[0]:.3f}-{pairs[-1]:.3f}x)")
 
 
 if __name__ == "__main__":
