@@ -337,6 +337,25 @@ def test_centripetal_segments_never_self_intersect():
     assert loops[0] > 20  # the test would be vacuous if uniform never looped here
 
 
+@given(st.integers(2, 6), taus, alphas, st.integers(0, 2**32 - 1))
+def test_a_segment_depends_only_on_its_four_points(windows, tau, alpha, seed):
+    """Locality, which 06's loop census uses: strung into one curve, four-point windows
+    give each window's middle segment as the curve's segment 4k + 1 (same points, same
+    knot intervals, a shifted parameter)."""
+    rng = np.random.default_rng(seed)
+    W = rng.uniform(-1, 1, size=(windows, 4, 2))
+    W[:, 2] = W[:, 1] + rng.uniform(0.02, 0.3, size=(windows, 1)) * rng.normal(size=(windows, 2))
+    chain = CatmullRom(W.reshape(-1, 2), tau, alpha=alpha)
+    s = np.linspace(0, 1, 17)
+    for k, Q in enumerate(W):
+        alone = CatmullRom(Q, tau, alpha=alpha)
+        a, b = chain.grid[4 * k + 1: 4 * k + 3]
+        assert np.isclose(b - a, alone.grid[2] - alone.grid[1], rtol=1e-12)
+        t = alone.grid[1] + (alone.grid[2] - alone.grid[1]) * s
+        for nu in (0, 1):
+            assert np.allclose(chain(a + (b - a) * s, nu), alone(t, nu), rtol=1e-9, atol=1e-9)
+
+
 # ---------------------------------------------------------------- attributes, repr, bad input
 
 
