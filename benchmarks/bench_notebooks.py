@@ -4,8 +4,9 @@ The target (issue 23; 3x in issue 12): Run All from a fresh kernel takes at most
 minimal notebook that imports numpy, sympy, matplotlib and lecture_splines and draws
 one figure. The minimal notebook is written to a temp dir here. Each run starts a
 fresh kernel (nbclient, the ``python3`` kernel of this environment) and executes every
-cell; the time counted is kernel start + all cells, as a student's "Restart Kernel and
-Run All" takes. Ours and the minimal notebook run alternately (so load drift hits
+cell; the time counted is kernel start + all cells + the kernel's exit (nbclient waits for
+the process to end, checking every 0.1 s), as a student's "Restart Kernel and Run All"
+takes after a first Run All (the restart waits for the old kernel's exit). Ours and the minimal notebook run alternately (so load drift hits
 both); the ratio is min(ours) / min(minimal).
 
 ``python -m benchmarks notebooks`` (all) or
