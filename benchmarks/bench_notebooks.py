@@ -6,8 +6,9 @@ one figure. The minimal notebook is written to a temp dir here. Each run starts 
 fresh kernel (nbclient, the ``python3`` kernel of this environment) and executes every
 cell; the time counted is kernel start + all cells + the kernel's exit (nbclient waits for
 the process to end, checking every 0.1 s), as a student's "Restart Kernel and Run All"
-takes after a first Run All (the restart waits for the old kernel's exit). Ours and the minimal notebook run alternately (so load drift hits
-both); the ratio is min(ours) / min(minimal).
+takes after a first Run All (the restart waits for the old kernel's exit). Ours and the
+minimal notebook run alternately (so load drift hits both); the ratio is
+min(ours) / min(minimal).
 
 ``python -m benchmarks notebooks`` (all) or
 ``python -m benchmarks.bench_notebooks 06`` (notebooks whose name contains 06);
